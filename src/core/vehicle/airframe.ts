@@ -1,0 +1,100 @@
+/**
+ * Airframe parameters: readonly data with the unit of every number (paper Table 2 is the default).
+ * A scene names an airframe and may override any field per drone.
+ */
+
+export type FrameLayout = 'x' | 'plus';
+
+export interface Airframe {
+  /** Name of the source airframe. */
+  readonly name: string;
+  /** Total mass, kg. */
+  readonly massKg: number;
+  /** Principal moments of inertia about the CoG in body FLU (x fwd, y left, z up), kg·m². */
+  readonly inertiaKgM2: readonly [number, number, number];
+  /** Motor-to-centre distance, m. */
+  readonly armLengthM: number;
+  /** Thrust coefficient at ρ0, N/(rad/s)² (paper eq. 4). */
+  readonly thrustCoefficient: number;
+  /** Counter-torque coefficient at ρ0, N·m/(rad/s)² (paper eq. 5). */
+  readonly torqueCoefficient: number;
+  /** Motor + propeller inertia about the spin axis, kg·m² (paper eq. 6). */
+  readonly rotorInertiaKgM2: number;
+  /** Linear air-drag coefficient at ρ0, N/(m/s) (paper eq. 10). */
+  readonly dragCoefficient: number;
+  /** Maximum rotor speed, rad/s. */
+  readonly maxRotorSpeedRadPerS: number;
+  /** Maximum horizontal speed v_h,max, m/s. */
+  readonly maxHorizontalSpeedMps: number;
+  /** Vertical speed limit of the controller, m/s (not in the paper; control-notes.md). */
+  readonly maxVerticalSpeedMps: number;
+  /** Offset of the centre of gravity from the geometric centre, body FLU, m (paper eq. 9's d). */
+  readonly cogOffsetM: readonly [number, number, number];
+  /** First-order motor time constant, s; 0 = rotor speeds follow commands at once (zero-order hold). */
+  readonly motorTimeConstantS: number;
+  /** Propeller radius, m (for the rotor's advance ratio in wind). */
+  readonly propellerRadiusM: number;
+  /** Scale of the paper's Table 1 side thrust for this propeller (1 = APC 10×4.7SF); 0 switches it off. */
+  readonly sideThrustScale: number;
+  /** X (default) or + frame (paper §2). */
+  readonly frame: FrameLayout;
+  /** Height above the surface that `takeoff` climbs to, m (Tello: about 0.8 m). */
+  readonly takeoffHeightM: number;
+  /** Allowed range of the `speed` command, cm/s (Tello 10–100; Table 2's 10 m/s = 1000). */
+  readonly speedRangeCmPerS: readonly [number, number];
+  /** Speed of moves before any `speed` command, cm/s. */
+  readonly defaultSpeedCmPerS: number;
+  /** Touching a surface faster than this is a crash, m/s. */
+  readonly crashSpeedMps: number;
+  /** Battery energy, Wh, and drive efficiency (electrical → shaft power), 0…1. */
+  readonly batteryWh: number;
+  readonly driveEfficiency: number;
+  /** Power drawn by avionics regardless of the rotors, W. */
+  readonly avionicsPowerW: number;
+}
+
+/** Reference air density at which K_T, K_Q and C_drag hold, kg/m³ (paper §3.2.3: 0 °C, 1 atm). */
+export const REFERENCE_DENSITY_KG_PER_M3 = 1.293;
+
+/** Standard gravity of paper Table 2, m/s². */
+export const GRAVITY_MPS2 = 9.8;
+
+const RPM_TO_RAD_PER_S = (2 * Math.PI) / 60;
+
+/**
+ * Paper Table 2: "APC 10×4.7SF quadrotor – 450 mm – 1.5 kg – 25 min" (JFRC preset).
+ * The paper's J is in Unity axes (x, y up, z); in body FLU the yaw inertia is the z entry.
+ */
+export const APC_450_AIRFRAME: Airframe = {
+  name: 'apc-10x4.7sf-450mm-1.5kg',
+  massKg: 1.5,
+  inertiaKgM2: [1.318e-2, 1.318e-2, 2.365e-2],
+  armLengthM: 0.225,
+  thrustCoefficient: 1.253e-5,
+  torqueCoefficient: 1.852e-7,
+  rotorInertiaKgM2: 5.51e-5,
+  dragCoefficient: 6.579e-2,
+  maxRotorSpeedRadPerS: 6634.3 * RPM_TO_RAD_PER_S,
+  maxHorizontalSpeedMps: 12.3,
+  maxVerticalSpeedMps: 5,
+  cogOffsetM: [0, 0, 0],
+  motorTimeConstantS: 0,
+  propellerRadiusM: 0.127,
+  sideThrustScale: 1,
+  frame: 'x',
+  takeoffHeightM: 0.8,
+  speedRangeCmPerS: [10, 1000],
+  defaultSpeedCmPerS: 1000,
+  crashSpeedMps: 3,
+  // Sized so that hover at ρ0 lasts about the 25 min of the airframe's name (see battery.ts).
+  batteryWh: 0,
+  driveEfficiency: 0.7,
+  avionicsPowerW: 2,
+};
+
+/** Every airframe a scene can name. */
+export const AIRFRAMES: Readonly<Record<string, Airframe>> = {
+  [APC_450_AIRFRAME.name]: APC_450_AIRFRAME,
+};
+
+export const DEFAULT_AIRFRAME_NAME = APC_450_AIRFRAME.name;
