@@ -85,7 +85,8 @@ export type EnvironmentCommand =
 export type Command = DroneCommand | EnvironmentCommand;
 
 /** Who a command line addresses: no prefix (the only drone, or the environment), one id, or `all`. */
-export type Target = { readonly kind: 'default' } | { readonly kind: 'all' } | { readonly kind: 'id'; readonly id: string };
+export type Target =
+  { readonly kind: 'default' } | { readonly kind: 'all' } | { readonly kind: 'id'; readonly id: string };
 
 /** One parsed line of the command language. */
 export interface ParsedCommand {

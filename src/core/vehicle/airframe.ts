@@ -87,7 +87,7 @@ export const APC_450_AIRFRAME: Airframe = {
   defaultSpeedCmPerS: 1000,
   crashSpeedMps: 3,
   // Sized so that hover at ρ0 lasts about the 25 min of the airframe's name (see battery.ts).
-  batteryWh: 0,
+  batteryWh: 74,
   driveEfficiency: 0.7,
   avionicsPowerW: 2,
 };

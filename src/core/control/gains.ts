@@ -1,0 +1,50 @@
+/**
+ * The paper's Table 4 gains with the unit mapping of control-notes.md: positions m, velocities m/s,
+ * P_hf's output a desired acceleration (m/s²), attitude angles and rates in degrees and deg/s, lift and
+ * torques in rad/s of rotor speed. Errors are desired − actual.
+ */
+import type { PidGains } from './pid.ts';
+
+export interface CascadeGains {
+  /** Horizontal position → desired horizontal velocity (1/s). */
+  readonly horizontalPosition: PidGains;
+  /** Horizontal velocity → desired horizontal acceleration ((m/s²)/(m/s)). */
+  readonly horizontalVelocity: PidGains;
+  /** Vertical position → desired vertical velocity (1/s). */
+  readonly verticalPosition: PidGains;
+  /** Vertical velocity → lift ((rad/s of rotor speed)/(m/s)). */
+  readonly verticalVelocity: PidGains;
+  /** Roll/pitch angle → desired rate ((deg/s)/deg). */
+  readonly tiltAngle: PidGains;
+  /** Roll/pitch rate → torque ((rad/s of rotor speed)/(deg/s)). */
+  readonly tiltRate: PidGains;
+  /** Yaw angle → desired yaw rate ((deg/s)/deg). */
+  readonly yawAngle: PidGains;
+  /** Yaw rate → yaw torque ((rad/s of rotor speed)/(deg/s)). */
+  readonly yawRate: PidGains;
+}
+
+/** Paper Table 4. */
+export const TABLE_4_GAINS: CascadeGains = {
+  horizontalPosition: { kp: 0.28, ki: 0, kd: 0 },
+  horizontalVelocity: { kp: 3.7, ki: 0.04, kd: 0.003 },
+  verticalPosition: { kp: 1.4, ki: 0, kd: 0 },
+  verticalVelocity: { kp: 80, ki: 1, kd: 0.3 },
+  tiltAngle: { kp: 1.6, ki: 0, kd: 0 },
+  tiltRate: { kp: 0.7, ki: 0.02, kd: 0.01 },
+  yawAngle: { kp: 1.4, ki: 0, kd: 0 },
+  yawRate: { kp: 12, ki: 2, kd: 0.1 },
+};
+
+/** Saturations of the cascade (paper §3.3.5–3.3.7 and control-notes.md). */
+export const CASCADE_LIMITS = {
+  /** Desired pitch and roll, each, deg (paper §3.3.5). */
+  maxTiltDeg: 30,
+  /** Yaw error fed to the yaw loop, deg (paper §3.3.6). */
+  maxYawErrorDeg: 90,
+  /** Lift as a fraction of ω_max (paper §3.3.5: keep room for attitude control). */
+  minLiftFraction: 0.05,
+  maxLiftFraction: 0.95,
+  /** Each torque command as a fraction of ω_max (paper §3.3.7). */
+  maxTorqueFraction: 0.25,
+} as const;

@@ -1,0 +1,54 @@
+/**
+ * The control distributor (paper §3.3.7, eqs. 29–32), written in our FLU frame: roll positive right
+ * side down, pitch positive nose down, yaw positive counter-clockwise. The paper's signs become, for
+ * the X frame (1 front-right, 2 rear-right, 3 rear-left, 4 front-left; 1 and 3 clockwise):
+ *   ω1 = f − τr − τp + τy,  ω2 = f − τr + τp − τy,  ω3 = f + τr + τp + τy,  ω4 = f + τr − τp − τy
+ * (the paper's τx is our pitch, its τz our −roll, its τy our −yaw). For the + frame (1 front, 2 right,
+ * 3 rear, 4 left) two rotors carry each tilt axis on a full arm, so the tilt terms are scaled by √2
+ * to give the same moment per unit command as the X frame.
+ *
+ * Saturation keeps attitude authority: if a rotor would pass ω_max (or 0) the collective is shifted
+ * first; only what still does not fit is clipped.
+ */
+import type { FrameLayout } from '../vehicle/airframe.ts';
+
+export function mixRotorSpeeds(
+  frame: FrameLayout,
+  lift: number,
+  rollTorque: number,
+  pitchTorque: number,
+  yawTorque: number,
+  maxRotorSpeed: number,
+  out: Float64Array,
+): void {
+  let w1: number;
+  let w2: number;
+  let w3: number;
+  let w4: number;
+  if (frame === 'x') {
+    w1 = lift - rollTorque - pitchTorque + yawTorque;
+    w2 = lift - rollTorque + pitchTorque - yawTorque;
+    w3 = lift + rollTorque + pitchTorque + yawTorque;
+    w4 = lift + rollTorque - pitchTorque - yawTorque;
+  } else {
+    const r = Math.SQRT2 * rollTorque;
+    const p = Math.SQRT2 * pitchTorque;
+    w1 = lift - p + yawTorque;
+    w2 = lift - r - yawTorque;
+    w3 = lift + p + yawTorque;
+    w4 = lift + r - yawTorque;
+  }
+  const high = Math.max(w1, w2, w3, w4);
+  const low = Math.min(w1, w2, w3, w4);
+  let shift = 0;
+  if (high > maxRotorSpeed && low > 0) shift = -Math.min(high - maxRotorSpeed, low);
+  else if (low < 0 && high < maxRotorSpeed) shift = Math.min(-low, maxRotorSpeed - high);
+  out[0] = clampRotor(w1 + shift, maxRotorSpeed);
+  out[1] = clampRotor(w2 + shift, maxRotorSpeed);
+  out[2] = clampRotor(w3 + shift, maxRotorSpeed);
+  out[3] = clampRotor(w4 + shift, maxRotorSpeed);
+}
+
+function clampRotor(w: number, max: number): number {
+  return w > max ? max : w > 0 ? w : 0;
+}

@@ -1,0 +1,50 @@
+/**
+ * The paper's discrete PID (paper eqs. 19–20). Eq. 20 is the incremental (velocity) form
+ *   u_k = u_{k−1} + Kp·(e_k − e_{k−1}) + Ki·e_k + Kd·(e_k − 2e_{k−1} + e_{k−2}),
+ * which step for step equals the positional form of eq. 19, u_k = Kp·e_k + Ki·Σe + Kd·(e_k − e_{k−1}).
+ * Sums and differences per control step, no dt inside: the gains belong to the 20 ms period
+ * (control-notes.md).
+ *
+ * We evaluate it in the positional form because of saturation: clamping the stored output of the
+ * velocity form throws away the proportional term's memory, so a loop that saturated on a large error
+ * swings to the opposite sign when the error shrinks (measured: a flip's recovery stuck at 47° of
+ * roll). Here the output is clamped and the sum only grows while that does not push further into the
+ * limit (conditional integration): identical to eq. 20 whenever nothing saturates.
+ */
+export interface PidGains {
+  readonly kp: number;
+  readonly ki: number;
+  readonly kd: number;
+}
+
+export class IncrementalPid {
+  private errorSum = 0;
+  private previousError = 0;
+
+  constructor(
+    readonly gains: PidGains,
+    private readonly minOutput = -Infinity,
+    private readonly maxOutput = Infinity,
+  ) {}
+
+  /** One control step with error e = desired − actual; returns the new output. */
+  update(error: number): number {
+    const e = Number.isFinite(error) ? error : 0;
+    const { kp, ki, kd } = this.gains;
+    const sum = this.errorSum + e;
+    const unclamped = kp * e + ki * sum + kd * (e - this.previousError);
+    let u = unclamped;
+    if (u > this.maxOutput) u = this.maxOutput;
+    else if (u < this.minOutput) u = this.minOutput;
+    // Anti-windup: keep the sum only if the output is not pushed further into its limit by it.
+    const winding = (unclamped > this.maxOutput && e > 0) || (unclamped < this.minOutput && e < 0);
+    if (!winding) this.errorSum = sum;
+    this.previousError = e;
+    return u;
+  }
+
+  reset(): void {
+    this.errorSum = 0;
+    this.previousError = 0;
+  }
+}

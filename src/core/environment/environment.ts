@@ -1,0 +1,143 @@
+/**
+ * The shared environment of a simulation: atmosphere + weather + wind (paper §3.4, §4.7, Table 5).
+ * Holds what the user gave, re-estimates everything else whenever something changes (Figure 9), and
+ * validates every runtime change (the `env`, `weather`, `wind` commands): bad input changes nothing.
+ */
+import type { EnvQuantity, WeatherKind } from '../commands/command.ts';
+import { err, ok, type Result } from '../result.ts';
+import { ATMOSPHERE_INPUT_KEYS, checkAtmosphereValue, estimateAtmosphere } from './atmosphere.ts';
+import type { Atmosphere, AtmosphereInput, Weather, WindModel, WindSpec } from './types.ts';
+import { checkWeather } from './weather.ts';
+import { checkWindDirection, checkWindSpeed, TimelineWind } from './wind.ts';
+
+/** The mean wind as a user reads and sets it. */
+export interface WindReading {
+  /** m/s */
+  readonly speedMps: number;
+  /** Compass degrees the wind blows FROM, [0, 360). */
+  readonly fromDeg: number;
+}
+
+type MutableInput = { -readonly [K in keyof AtmosphereInput]: AtmosphereInput[K] };
+
+export class Environment {
+  private userInput: AtmosphereInput;
+  private currentWeather: Weather;
+  private currentAtmosphere: Atmosphere;
+  private readonly windModel: TimelineWind;
+
+  /**
+   * @param input the quantities the user gave (assumed valid: see `checkAtmosphereInput`)
+   * @param weather the weather kind and intensity 0…1
+   * @param wind steady wind, timeline and turbulence (assumed valid: see `checkWindSpec`)
+   * @param seed seed of the turbulence generator
+   */
+  constructor(input: AtmosphereInput, weather: Weather, wind: WindSpec, seed: number) {
+    this.userInput = { ...input };
+    this.currentWeather = { kind: weather.kind, intensity: weather.intensity };
+    this.currentAtmosphere = estimateAtmosphere(this.userInput, this.currentWeather);
+    this.windModel = new TimelineWind(wind, seed);
+  }
+
+  /** The complete current atmosphere (given + estimated quantities). */
+  get atmosphere(): Atmosphere {
+    return this.currentAtmosphere;
+  }
+
+  /** The quantities the user gave (the rest are estimated). */
+  get input(): AtmosphereInput {
+    return this.userInput;
+  }
+
+  get weather(): Weather {
+    return this.currentWeather;
+  }
+
+  /** Air density used by the physics, kg/m³ (paper eqs. 4, 5, 10 scale with ρ/ρ0). */
+  get densityKgPerM3(): number {
+    return this.currentAtmosphere.densityKgPerM3;
+  }
+
+  /** The wind model (advance it once per physics step). */
+  get wind(): WindModel {
+    return this.windModel;
+  }
+
+  /** The current mean wind, for display. */
+  get meanWind(): WindReading {
+    return { speedMps: this.windModel.meanSpeedMps, fromDeg: this.windModel.meanFromDeg };
+  }
+
+  /** Advance the wind to simulated time `timeS` (end of a step of `dtS` seconds). */
+  advance(timeS: number, dtS: number): void {
+    this.windModel.advance(timeS, dtS);
+  }
+
+  /** Change the weather (`weather <kind> <intensity>`) and re-estimate what the user did not give. */
+  setWeather(kind: WeatherKind, intensity: number): Result<Atmosphere, string> {
+    const checked = checkWeather(kind, intensity);
+    if (!checked.ok) return checked;
+    this.currentWeather = checked.value;
+    this.currentAtmosphere = estimateAtmosphere(this.userInput, this.currentWeather);
+    return ok(this.currentAtmosphere);
+  }
+
+  /**
+   * Give one quantity (`env <quantity> <value>`, in °C, kPa, %, m or kg/m³) and re-estimate the rest:
+   * e.g. altitude re-derives pressure (if pressure was not given); density pins the density.
+   * A bad value returns an error and leaves everything unchanged.
+   */
+  setQuantity(quantity: EnvQuantity, value: number): Result<Atmosphere, string> {
+    const checked = checkAtmosphereValue(quantity, value);
+    if (!checked.ok) return checked;
+    const next: MutableInput = { ...this.userInput };
+    next[ATMOSPHERE_INPUT_KEYS[quantity]] = checked.value;
+    this.userInput = next;
+    this.currentAtmosphere = estimateAtmosphere(this.userInput, this.currentWeather);
+    return ok(this.currentAtmosphere);
+  }
+
+  /** Forget a given quantity so it is estimated again. */
+  unsetQuantity(quantity: EnvQuantity): Atmosphere {
+    const removed = ATMOSPHERE_INPUT_KEYS[quantity];
+    const next: MutableInput = {};
+    for (const key of Object.values(ATMOSPHERE_INPUT_KEYS)) {
+      const value = this.userInput[key];
+      if (key !== removed && value !== undefined) next[key] = value;
+    }
+    this.userInput = next;
+    this.currentAtmosphere = estimateAtmosphere(this.userInput, this.currentWeather);
+    return this.currentAtmosphere;
+  }
+
+  /**
+   * Set the steady wind now (`wind <m/s> <from-deg>`): speed 0…60 m/s, compass direction 0…360° it blows
+   * from. Turbulence is kept; later scheduled changes still apply at their times.
+   */
+  setWind(speedMps: number, fromDeg: number): Result<WindReading, string> {
+    const speed = checkWindSpeed(speedMps);
+    if (!speed.ok) return speed;
+    const dir = checkWindDirection(fromDeg);
+    if (!dir.ok) return dir;
+    this.windModel.setSteady(speed.value, dir.value);
+    return ok(this.meanWind);
+  }
+
+  /** Still air now (`wind off`): no mean wind, no turbulence; later scheduled changes still apply. */
+  windOff(): void {
+    this.windModel.off();
+  }
+
+  /** Restart the wind timeline and turbulence sequence from time 0 (same seed). */
+  resetWind(): void {
+    this.windModel.reset();
+  }
+}
+
+/** Parse a quantity name from untyped input (`env <quantity> <value>`, scene files). */
+export function parseEnvQuantity(name: string): Result<EnvQuantity, string> {
+  const found = (Object.keys(ATMOSPHERE_INPUT_KEYS) as EnvQuantity[]).find((q) => q === name);
+  return found === undefined
+    ? err(`unknown quantity '${name}' (expected ${Object.keys(ATMOSPHERE_INPUT_KEYS).join(', ')})`)
+    : ok(found);
+}

@@ -1,0 +1,48 @@
+/**
+ * Attitude as a unit quaternion (w, x, y, z) rotating body FLU vectors into world ENU.
+ * Euler angles are derived (ZYX yaw-pitch-roll, REP-103): yaw counter-clockwise from east, pitch
+ * positive nose down, roll positive right side down. The paper's eqs. 2–3 are the same kinematics in
+ * Unity's left-handed y-up frame (tests/core/math/quaternion.test.ts checks the agreement).
+ */
+import { quat } from 'gl-matrix';
+
+/** Euler angles, rad. */
+export interface EulerZyx {
+  roll: number;
+  pitch: number;
+  yaw: number;
+}
+
+/** ZYX Euler angles of the quaternion stored at `offset` of `q` as (w, x, y, z). */
+export function eulerFromQuaternion(q: ArrayLike<number>, offset: number, out: EulerZyx): EulerZyx {
+  const w = q[offset] ?? 1;
+  const x = q[offset + 1] ?? 0;
+  const y = q[offset + 2] ?? 0;
+  const z = q[offset + 3] ?? 0;
+  const sinPitch = 2 * (w * y - x * z);
+  out.roll = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+  out.pitch = Math.asin(sinPitch > 1 ? 1 : sinPitch < -1 ? -1 : sinPitch);
+  out.yaw = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  return out;
+}
+
+const _glQuat = new Float64Array(4);
+
+/**
+ * Writes the quaternion of ZYX Euler angles (rad) at `offset` of `out` as (w, x, y, z).
+ * gl-matrix composes in the paper's yaw-pitch-roll order and stores (x, y, z, w).
+ */
+export function quaternionFromEuler(
+  rollRad: number,
+  pitchRad: number,
+  yawRad: number,
+  out: Float64Array,
+  offset: number,
+): void {
+  const deg = 180 / Math.PI;
+  quat.fromEuler(_glQuat, rollRad * deg, pitchRad * deg, yawRad * deg, 'zyx');
+  out[offset] = _glQuat[3] ?? 1;
+  out[offset + 1] = _glQuat[0] ?? 0;
+  out[offset + 2] = _glQuat[1] ?? 0;
+  out[offset + 3] = _glQuat[2] ?? 0;
+}

@@ -1,0 +1,121 @@
+/**
+ * Building blocks of the scene schema (paper §4.4): zod fields that carry their unit, a `.describe()` text
+ * for the exported JSON Schema, and error messages that say what was expected and what was found.
+ */
+import { z } from 'zod';
+
+/** A short, safe rendering of any value for an error message (`-1`, `"sunny"`, `an object`, `nothing`). */
+export function describeValue(value: unknown): string {
+  if (value === undefined) return 'nothing';
+  if (value === null) return 'null';
+  switch (typeof value) {
+    case 'number':
+      return Number.isNaN(value) ? 'NaN' : String(value);
+    case 'string':
+      return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
+    case 'boolean':
+      return String(value);
+    case 'bigint':
+      return `${value.toString()}n`;
+    case 'object':
+      return Array.isArray(value) ? `an array of ${value.length}` : 'an object';
+    default:
+      return `a ${typeof value}`;
+  }
+}
+
+/** Raw issue shape handed to a zod error function (only the fields we read). */
+interface RawIssue {
+  readonly code?: string;
+  readonly input?: unknown;
+}
+
+/** Declaration of one numeric scene field. */
+export interface QuantitySpec {
+  /** Unit symbol shown in messages and descriptions; '' for dimensionless. */
+  readonly unit: string;
+  readonly min?: number;
+  /** Lower bound excluded (`> min`, e.g. "positive"). */
+  readonly minExclusive?: boolean;
+  readonly max?: number;
+  readonly integer?: boolean;
+  /** What the field means (the unit and range are appended). */
+  readonly description: string;
+  /** Default applied by the loader when the field is omitted (documented in the JSON Schema). */
+  readonly default?: number;
+}
+
+const unitSuffix = (unit: string): string => (unit === '' ? '' : ` (${unit})`);
+
+/** `[0.01, 100]`, `(0, 0.5]`, `≥ 0`, `any`. */
+export function rangeText(spec: QuantitySpec): string {
+  const lo = spec.min === undefined ? undefined : `${spec.minExclusive === true ? '(' : '['}${spec.min}`;
+  if (lo !== undefined && spec.max !== undefined) return `in ${lo}, ${spec.max}]`;
+  if (lo !== undefined) return `${spec.minExclusive === true ? '>' : '≥'} ${spec.min}`;
+  if (spec.max !== undefined) return `≤ ${spec.max}`;
+  return '';
+}
+
+/** The message for a numeric field's issue, e.g. `expected a number ≥ 0.01 (kg), got -1`. */
+export function quantityMessage(spec: QuantitySpec, issue: RawIssue): string {
+  const kind = spec.integer === true ? 'an integer' : 'a number';
+  const got = describeValue(issue.input);
+  const u = unitSuffix(spec.unit);
+  if (issue.code === 'too_small' && spec.min !== undefined) {
+    return `expected ${kind} ${spec.minExclusive === true ? '>' : '≥'} ${spec.min}${u}, got ${got}`;
+  }
+  if (issue.code === 'too_big' && spec.max !== undefined)
+    return `expected ${kind} ≤ ${spec.max}${u}, got ${got}`;
+  const range = rangeText(spec);
+  return `expected ${kind}${range === '' ? '' : ` ${range}`}${u}, got ${got}`;
+}
+
+/** A numeric field with unit, range, description and (documented) default. */
+export function quantity(spec: QuantitySpec): z.ZodNumber {
+  const error = (issue: RawIssue): string => quantityMessage(spec, issue);
+  let schema = z.number({ error });
+  if (spec.integer === true) schema = schema.int({ error });
+  if (spec.min !== undefined) {
+    schema = spec.minExclusive === true ? schema.gt(spec.min, { error }) : schema.gte(spec.min, { error });
+  }
+  if (spec.max !== undefined) schema = schema.lte(spec.max, { error });
+  const range = rangeText(spec);
+  const unit = spec.unit === '' ? '' : `, ${spec.unit}`;
+  const dflt = spec.default === undefined ? '' : `; default ${spec.default}`;
+  const described = schema.describe(`${spec.description}${unit}${range === '' ? '' : ` (${range})`}${dflt}.`);
+  return spec.default === undefined ? described : described.meta({ default: spec.default });
+}
+
+/** A fixed-length numeric tuple (vectors such as inertia or CoG offset); every element is `element`. */
+export function numberTuple3(element: z.ZodNumber, description: string) {
+  const error = (issue: RawIssue): string =>
+    `expected an array of 3 numbers, got ${describeValue(issue.input)}`;
+  return z.tuple([element, element, element], { error }).describe(description);
+}
+
+/** A string of bounded length. */
+export function text(minLength: number, maxLength: number, description: string): z.ZodString {
+  const error = (issue: RawIssue): string =>
+    `expected a string of ${minLength}…${maxLength} characters, got ${describeValue(issue.input)}`;
+  return z.string({ error }).min(minLength, { error }).max(maxLength, { error }).describe(description);
+}
+
+/** One of a fixed set of strings; message `expected one of clear, rain, got "sunny"`. */
+export function oneOf<const T extends readonly [string, ...string[]]>(values: T, description: string) {
+  const error = (issue: RawIssue): string =>
+    `expected one of ${values.join(', ')}, got ${describeValue(issue.input)}`;
+  return z.enum(values, { error }).describe(description);
+}
+
+/** An array with a bounded number of elements, e.g. `expected 1…1000 drones, got an array of 0`. */
+export function list<T extends z.ZodType>(
+  element: T,
+  min: number,
+  max: number,
+  noun: string,
+  description: string,
+) {
+  const error = (issue: RawIssue): string =>
+    `expected an array of ${min}…${max} ${noun}, got ${describeValue(issue.input)}`;
+  return z.array(element, { error }).min(min, { error }).max(max, { error }).describe(description);
+}

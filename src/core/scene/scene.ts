@@ -1,0 +1,55 @@
+/**
+ * The resolved scene the simulation consumes (paper §4.4): every default applied, SI units, world ENU
+ * (x east, y north, z up). Produced by `parseScene` / `parseSceneText` in load.ts.
+ */
+import type { AtmosphereInput, Weather, WindSpec } from '../environment/types.ts';
+import type { Airframe } from '../vehicle/airframe.ts';
+
+/** Metadata of the scene file itself; optional fields are absent when not given. */
+export interface SceneMetadata {
+  readonly name: string;
+  readonly description?: string;
+  readonly author?: string;
+  /** Version of the scene file, an integer ≥ 1. */
+  readonly version?: number;
+}
+
+/** Fixed time stepping (DESIGN.md "Time"). */
+export interface SimulationSettings {
+  /** Physics step, s (default 0.001). */
+  readonly physicsStepS: number;
+  /** Control period, s, an integer multiple of the physics step (default 0.02, as in the paper). */
+  readonly controlPeriodS: number;
+  /** Seed of the scene's random generator, integer ≥ 0 (default 1). */
+  readonly seed: number;
+}
+
+/** One drone at the start of the simulation. */
+export interface SceneDrone {
+  /** Command prefix id: a lowercase letter then [a-z0-9_-], ≤ 32 characters, never "all". */
+  readonly id: string;
+  /** The named airframe merged with the scene's overrides (`name` is the preset's name). */
+  readonly airframe: Airframe;
+  /** Initial position, world ENU, m; z > 0 means the drone starts hovering there. */
+  readonly positionWorldM: readonly [number, number, number];
+  /** Initial yaw, rad, ENU: counter-clockwise from east (0 = facing east). */
+  readonly yawRad: number;
+}
+
+/** A fully-defaulted scene (paper §4.4). */
+export interface Scene {
+  readonly metadata: SceneMetadata;
+  readonly simulation: SimulationSettings;
+  /** Only the atmosphere fields the file gave; the environment module estimates the rest (paper Figure 9). */
+  readonly atmosphere: AtmosphereInput;
+  /** Steady wind (calm when absent: speed 0, from 0, no changes, no turbulence). */
+  readonly wind: WindSpec;
+  readonly weather: Weather;
+  readonly drones: readonly SceneDrone[];
+}
+
+/** One problem of a scene file: a JSON path (`$.initial.drones[2].overrides.massKg`) and what is wrong. */
+export interface SceneProblem {
+  readonly path: string;
+  readonly message: string;
+}

@@ -1,0 +1,269 @@
+/**
+ * The scene file schema, defined once in code (paper §4.4): the configuration file's four parts —
+ * metadata, environment, initial scene, weather — plus an optional simulation block. Strict objects
+ * (unknown keys are errors); every field is described with its unit for the exported JSON Schema.
+ * Units are SI except where the name says otherwise (`…Deg`, `…CmPerS`); positions are world ENU
+ * (x east, y north, z up), m. Defaults are applied by `load.ts` and documented here (`SCENE_DEFAULTS`).
+ */
+import { z } from 'zod';
+import { AIRFRAMES, DEFAULT_AIRFRAME_NAME } from '../vehicle/airframe.ts';
+import { checkDroneList, checkWindChanges, isWholeMultiple } from './checks.ts';
+import { describeValue, list, oneOf, quantity, text } from './fields.ts';
+import {
+  airframeNameSchema,
+  airframeOverridesSchema,
+  checkMergedAirframe,
+  mergeAirframe,
+} from './overrides.ts';
+
+/** Defaults the loader applies to omitted fields. */
+export const SCENE_DEFAULTS = {
+  /** Physics step, s (DESIGN.md: 1 ms). */
+  physicsStepS: 0.001,
+  /** Control period, s (paper: 20 ms). */
+  controlPeriodS: 0.02,
+  /** Seed of the scene's random generator (turbulence). */
+  seed: 1,
+  /** Dryden turbulence length scale, m. */
+  turbulenceLengthScaleM: 200,
+  /** Weather intensity when omitted: 0 for clear, 0.5 for rain, snow, fog. */
+  clearIntensity: 0,
+  weatherIntensity: 0.5,
+} as const;
+
+/** Ids that address something other than one drone (`all <command>` addresses every drone). */
+export const RESERVED_DRONE_IDS: readonly string[] = ['all'];
+
+const metadataSchema = z
+  .strictObject({
+    name: text(1, 100, 'Scene name shown in the page, 1–100 characters.'),
+    description: text(0, 10000, 'Free text about the scene.').optional(),
+    author: text(0, 200, 'Who wrote the scene.').optional(),
+    version: quantity({
+      unit: '',
+      min: 1,
+      integer: true,
+      description: 'Version of this scene file',
+    }).optional(),
+  })
+  .describe('Metadata of the scene file itself (paper §4.4).');
+
+const simulationSchema = z
+  .strictObject({
+    physicsStepS: quantity({
+      unit: 's',
+      min: 1e-4,
+      max: 0.01,
+      default: SCENE_DEFAULTS.physicsStepS,
+      description: 'Fixed physics step',
+    }).optional(),
+    controlPeriodS: quantity({
+      unit: 's',
+      min: 0.005,
+      max: 0.1,
+      default: SCENE_DEFAULTS.controlPeriodS,
+      description: 'Fixed control period, an integer multiple of physicsStepS (paper: 20 ms)',
+    }).optional(),
+    seed: quantity({
+      unit: '',
+      min: 0,
+      integer: true,
+      default: SCENE_DEFAULTS.seed,
+      description: 'Seed of the random generator (turbulence); same scene + seed + commands → same run',
+    }).optional(),
+  })
+  .superRefine((sim, ctx) => {
+    const step = sim.physicsStepS ?? SCENE_DEFAULTS.physicsStepS;
+    const period = sim.controlPeriodS ?? SCENE_DEFAULTS.controlPeriodS;
+    if (!isWholeMultiple(period, step)) {
+      ctx.addIssue({
+        code: 'custom',
+        path: ['controlPeriodS'],
+        input: period,
+        message: `expected an integer multiple of physicsStepS = ${step} s, got ${describeValue(period)}`,
+      });
+    }
+  })
+  .describe('Time stepping of the simulation; every field optional.');
+
+const windSpeed = (description: string) => quantity({ unit: 'm/s', min: 0, max: 60, description });
+const windFrom = (description: string) => quantity({ unit: '°', min: 0, max: 360, description });
+
+const windChangeSchema = z
+  .strictObject({
+    atS: quantity({ unit: 's', min: 0, description: 'Simulated time at which the steady wind changes' }),
+    speedMps: windSpeed('New steady wind speed'),
+    fromDeg: windFrom('New compass direction the wind blows FROM: 0 north, 90 east, 180 south, 270 west'),
+  })
+  .describe('A sudden change of the steady wind (paper Figures 11, 17–20).');
+
+const turbulenceSchema = z
+  .strictObject({
+    intensityMps: quantity({
+      unit: 'm/s',
+      min: 0,
+      max: 20,
+      description: 'Standard deviation of each gust component',
+    }),
+    lengthScaleM: quantity({
+      unit: 'm',
+      min: 1,
+      max: 2000,
+      default: SCENE_DEFAULTS.turbulenceLengthScaleM,
+      description: 'Turbulence length scale (Dryden L)',
+    }).optional(),
+  })
+  .describe('Seeded turbulence on top of the steady wind (seed: simulation.seed).');
+
+const windSchema = z
+  .strictObject({
+    speedMps: windSpeed('Steady wind speed'),
+    fromDeg: windFrom(
+      'Compass direction the wind blows FROM: 0 north, 90 east, 180 south, 270 west ("west wind" = 270)',
+    ),
+    changes: z
+      .array(windChangeSchema, {
+        error: (i) => `expected an array of wind changes, got ${describeValue(i.input)}`,
+      })
+      .superRefine(
+        (changes, ctx) => {
+          for (const p of checkWindChanges(changes))
+            ctx.addIssue({ code: 'custom', path: [...p.path], message: p.message });
+        },
+        { when: () => true },
+      )
+      .describe('Timeline of sudden changes, sorted by atS (strictly increasing).')
+      .optional(),
+    turbulence: turbulenceSchema.optional(),
+  })
+  .describe('Wind (paper §3.4): a steady wind, a timeline of changes, optional turbulence. Default: calm.');
+
+const environmentSchema = z
+  .strictObject({
+    temperatureC: quantity({ unit: '°C', min: -60, max: 60, description: 'Air temperature' }).optional(),
+    pressureKPa: quantity({ unit: 'kPa', min: 30, max: 110, description: 'Static air pressure' }).optional(),
+    humidityPercent: quantity({ unit: '%', min: 0, max: 100, description: 'Relative humidity' }).optional(),
+    altitudeM: quantity({
+      unit: 'm',
+      min: -500,
+      max: 10000,
+      description: 'Altitude of the ground above sea level',
+    }).optional(),
+    densityKgPerM3: quantity({ unit: 'kg/m³', min: 0.3, max: 1.6, description: 'Air density ρ' }).optional(),
+    wind: windSchema.optional(),
+  })
+  .describe(
+    'Environment (paper §3.4, §4.7): any of temperature, pressure, humidity, altitude, density may be omitted and is then estimated (paper Figure 9).',
+  );
+
+const ID_PATTERN = /^(?!all$)[a-z][a-z0-9_-]{0,31}$/;
+
+const droneIdSchema = z
+  .string({ error: (i) => `expected a drone id string, got ${describeValue(i.input)}` })
+  .regex(ID_PATTERN, {
+    error: (i) =>
+      RESERVED_DRONE_IDS.includes(String(i.input))
+        ? `expected a drone id other than "all" (it addresses every drone), got "all"`
+        : `expected a lowercase letter then a-z, 0-9, _ or - (at most 32 characters), got ${describeValue(i.input)}`,
+  })
+  .describe(
+    'Drone id used as the command prefix: a lowercase letter then [a-z0-9_-], ≤ 32 characters, not "all".',
+  );
+
+const coordinate = (axis: string) =>
+  quantity({ unit: 'm', min: -100000, max: 100000, description: `World ENU ${axis}` });
+
+const positionSchema = z
+  .strictObject({
+    x: coordinate('x (east)'),
+    y: coordinate('y (north)'),
+    z: quantity({
+      unit: 'm',
+      min: 0,
+      max: 10000,
+      description: 'World ENU z (up) above the ground; > 0 = starts hovering',
+    }),
+  })
+  .describe(
+    'Initial position, world ENU (x east, y north, z up), m; default the origin. z > 0 starts hovering there.',
+  );
+
+const droneSchema = z
+  .strictObject({
+    id: droneIdSchema,
+    airframe: airframeNameSchema.optional(),
+    overrides: airframeOverridesSchema.optional(),
+    position: positionSchema.optional(),
+    yawDeg: quantity({
+      unit: '°',
+      min: -360,
+      max: 360,
+      default: 0,
+      description: 'Initial heading, ENU: counter-clockwise from east (0 = facing east, 90 = north)',
+    }).optional(),
+  })
+  .superRefine((drone, ctx) => {
+    if (drone.overrides === undefined) return;
+    const base = AIRFRAMES[drone.airframe ?? DEFAULT_AIRFRAME_NAME];
+    if (base === undefined) return;
+    for (const p of checkMergedAirframe(mergeAirframe(base, drone.overrides), drone.overrides)) {
+      ctx.addIssue({ code: 'custom', path: ['overrides', ...p.path], message: p.message });
+    }
+  })
+  .describe('One drone of the initial scene: id, airframe (+ overrides), pose.');
+
+const dronesSchema = list(droneSchema, 1, 1000, 'drones', 'The drones, 1–1000, ids unique.').superRefine(
+  (drones, ctx) => {
+    for (const p of checkDroneList(drones))
+      ctx.addIssue({ code: 'custom', path: [...p.path], message: p.message });
+  },
+  { when: () => true },
+);
+
+/**
+ * The parts of `initial`. A later issue adds `obstacles` and `formations` here (each a schema + its
+ * cross-checks), and the resolver in load.ts; nothing else needs to change.
+ */
+const initialShape = {
+  drones: dronesSchema,
+};
+
+const initialSchema = z
+  .strictObject(initialShape)
+  .describe('The initial scene (paper §4.4): the drones placed at start.');
+
+const weatherSchema = z
+  .strictObject({
+    kind: oneOf(
+      ['clear', 'rain', 'snow', 'fog'],
+      'Weather kind, shown by the view and used by the environment estimate.',
+    ),
+    intensity: quantity({
+      unit: '',
+      min: 0,
+      max: 1,
+      description: 'Weather intensity; default 0 for clear, 0.5 otherwise',
+    }).optional(),
+  })
+  .describe('Basic weather information (paper §4.4).');
+
+/** The whole scene file (paper §4.4). Parse with `parseScene` (load.ts), which also applies defaults. */
+export const sceneSchema = z
+  .strictObject({
+    $schema: z.string().describe('Path or URL of this JSON Schema (for editors); ignored.').optional(),
+    metadata: metadataSchema,
+    simulation: simulationSchema.optional(),
+    environment: environmentSchema,
+    initial: initialSchema,
+    weather: weatherSchema,
+  })
+  .meta({
+    title: 'quadsim scene',
+    description:
+      'A quadsim scene (Lu & Xing 2022, §4.4): metadata, environment, initial scene, weather, optional simulation settings. SI units unless a name says otherwise; world frame ENU (x east, y north, z up).',
+  });
+
+/** The scene as written in a file (before defaults). */
+export type SceneFile = z.input<typeof sceneSchema>;
+/** The scene as validated by zod (before defaults are resolved). */
+export type ParsedSceneFile = z.output<typeof sceneSchema>;

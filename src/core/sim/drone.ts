@@ -1,0 +1,206 @@
+/**
+ * One simulated drone: its physics state, its controller, its flight phase and its instruction queue
+ * (paper §4.4). The simulation calls `control` every control period and `integrate` every physics step.
+ */
+import { CascadeController, createSetpoint, type ControlSetpoint } from '../control/cascade.ts';
+import { eulerFromQuaternion, type EulerZyx } from '../math/quaternion.ts';
+import type { Airframe } from '../vehicle/airframe.ts';
+import type { PhysicsInput } from '../vehicle/dynamics.ts';
+import { Rk4Integrator } from '../vehicle/integrator.ts';
+import { buildVehicleModel, hoverRotorSpeedRadPerS, type VehicleModel } from '../vehicle/model.ts';
+import {
+  initialState,
+  PX,
+  PY,
+  PZ,
+  QW,
+  QX,
+  QY,
+  QZ,
+  ROTOR0,
+  VX,
+  VY,
+  VZ,
+  WX,
+  WY,
+  WZ,
+} from '../vehicle/state.ts';
+import { Battery } from '../vehicle/battery.ts';
+import type { Task } from './tasks.ts';
+import type { DroneCommand } from '../commands/command.ts';
+
+/**
+ * grounded: resting on a surface, motors off. flying: airborne (or spinning up) under control.
+ * openLoop: rotor speeds set by `motors`, no controller. falling: motors cut in the air (emergency).
+ * crashed: hit something too hard; motors off for good.
+ */
+export type FlightPhase = 'grounded' | 'flying' | 'openLoop' | 'falling' | 'crashed';
+
+export interface QueuedCommand {
+  /** The submission this belongs to; internal commands (auto-land) have none. */
+  readonly ticket: number | undefined;
+  readonly command: DroneCommand;
+  readonly task: Task;
+}
+
+/** Where the drone may rest: the height of the surface under a point, m (ground = 0; obstacles later). */
+export type SurfaceQuery = (x: number, y: number, z: number) => number;
+
+export class Drone {
+  readonly model: VehicleModel;
+  readonly state: Float64Array;
+  readonly controller: CascadeController;
+  readonly setpoint: ControlSetpoint = createSetpoint();
+  readonly rotorCommand = new Float64Array(4);
+  readonly battery: Battery;
+  readonly euler: EulerZyx = { roll: 0, pitch: 0, yaw: 0 };
+  phase: FlightPhase;
+  /** Speed of later moves, cm/s (the `speed` command). */
+  speedCmPerS: number;
+  /** The command being executed, and the ones waiting. */
+  active: QueuedCommand | undefined;
+  readonly queue: QueuedCommand[] = [];
+  /** Seconds the motors have run (`time?`). */
+  motorTimeS = 0;
+  /** Last world acceleration, m/s² (for `acceleration?`). */
+  readonly accelerationWorld = new Float64Array(3);
+  /** Whether the drone touched a surface in the last physics step. */
+  onSurface: boolean;
+  /** Height of the surface the drone took off from, m (`height?` is measured from it). */
+  takeoffSurfaceM = 0;
+  private readonly integrator = new Rk4Integrator();
+  private readonly previousVelocity = new Float64Array(3);
+
+  constructor(
+    readonly id: string,
+    airframe: Airframe,
+    positionWorldM: readonly [number, number, number],
+    yawRad: number,
+    densityKgPerM3: number,
+  ) {
+    this.model = buildVehicleModel(airframe);
+    this.state = initialState(positionWorldM, yawRad);
+    this.controller = new CascadeController(this.model);
+    this.controller.reset(this.state);
+    this.battery = new Battery(airframe);
+    this.speedCmPerS = airframe.defaultSpeedCmPerS;
+    const airborne = positionWorldM[2] > 0;
+    this.phase = airborne ? 'flying' : 'grounded';
+    this.onSurface = !airborne;
+    this.holdHere();
+    if (airborne) this.rotorCommand.fill(hoverRotorSpeedRadPerS(this.model, densityKgPerM3));
+    this.state.set(this.rotorCommand, ROTOR0);
+  }
+
+  get airframe(): Airframe {
+    return this.model.airframe;
+  }
+
+  get x(): number {
+    return this.state[PX] ?? 0;
+  }
+  get y(): number {
+    return this.state[PY] ?? 0;
+  }
+  get z(): number {
+    return this.state[PZ] ?? 0;
+  }
+
+  /** Horizontal speed limit of moves, m/s. */
+  get speedMps(): number {
+    return this.speedCmPerS / 100;
+  }
+
+  /** True when nothing is running or waiting. */
+  get idle(): boolean {
+    return this.active === undefined && this.queue.length === 0;
+  }
+
+  /** Sets the position setpoint to where the drone is now, keeping its heading. */
+  holdHere(): void {
+    const sp = this.setpoint;
+    sp.mode = 'position';
+    sp.targetX = this.x;
+    sp.targetY = this.y;
+    sp.targetZ = this.z;
+    this.controller.syncYaw(this.state);
+    sp.targetYawRad = this.controller.yawUnwrappedRad;
+    sp.speedLimitMps = this.speedMps;
+    sp.descentRateMps = 0;
+    sp.velocityX = 0;
+    sp.velocityY = 0;
+    sp.velocityZ = 0;
+    sp.yawRateRadPerS = 0;
+  }
+
+  /** Cuts the motors. */
+  motorsOff(): void {
+    this.rotorCommand.fill(0);
+  }
+
+  /** One control period: the flight phase decides what drives the rotors. */
+  control(densityRatio: number): void {
+    if (this.phase === 'flying')
+      this.controller.update(this.state, this.setpoint, densityRatio, this.rotorCommand);
+    else if (this.phase !== 'openLoop') this.rotorCommand.fill(0);
+  }
+
+  /**
+   * One physics step of `dtS`, then surface contact. Returns 'crash' when this step hit a surface too
+   * hard, 'touchdown' when it came to rest on one, undefined otherwise.
+   */
+  integrate(input: PhysicsInput, dtS: number, surface: SurfaceQuery): 'crash' | 'touchdown' | undefined {
+    const s = this.state;
+    const spinning =
+      (this.rotorCommand[0] ?? 0) +
+        (this.rotorCommand[1] ?? 0) +
+        (this.rotorCommand[2] ?? 0) +
+        (this.rotorCommand[3] ?? 0) >
+        0 || (s[ROTOR0] ?? 0) > 0;
+    // A drone resting with its motors off stays put: skip the integration (and its cost).
+    if (this.onSurface && !spinning && (s[VZ] ?? 0) === 0) return undefined;
+    this.previousVelocity[0] = s[VX] ?? 0;
+    this.previousVelocity[1] = s[VY] ?? 0;
+    this.previousVelocity[2] = s[VZ] ?? 0;
+    this.integrator.step(s, input, this.model, dtS);
+    if (spinning) this.motorTimeS += dtS;
+    this.battery.drain(this.model, s, input.densityRatio, dtS);
+    for (let i = 0; i < 3; i++)
+      this.accelerationWorld[i] = ((s[VX + i] ?? 0) - (this.previousVelocity[i] ?? 0)) / dtS;
+    const surfaceZ = surface(s[PX] ?? 0, s[PY] ?? 0, s[PZ] ?? 0);
+    if ((s[PZ] ?? 0) > surfaceZ) {
+      this.onSurface = false;
+      return undefined;
+    }
+    const impactSpeed = Math.hypot(s[VX] ?? 0, s[VY] ?? 0, s[VZ] ?? 0);
+    const wasAirborne = !this.onSurface;
+    this.restOn(surfaceZ);
+    if (this.phase === 'crashed') return undefined;
+    if (wasAirborne && impactSpeed > this.airframe.crashSpeedMps) return 'crash';
+    return wasAirborne ? 'touchdown' : undefined;
+  }
+
+  /** Puts the drone at rest on a surface: level, keeping its heading, no motion. */
+  private restOn(surfaceZ: number): void {
+    const s = this.state;
+    eulerFromQuaternion(s, QW, this.euler);
+    s[PZ] = surfaceZ;
+    s[VX] = 0;
+    s[VY] = 0;
+    s[VZ] = 0;
+    s[WX] = 0;
+    s[WY] = 0;
+    s[WZ] = 0;
+    s[QW] = Math.cos(this.euler.yaw / 2);
+    s[QX] = 0;
+    s[QY] = 0;
+    s[QZ] = Math.sin(this.euler.yaw / 2);
+    this.accelerationWorld.fill(0);
+    this.onSurface = true;
+  }
+
+  /** Current ZYX Euler angles, rad. */
+  attitude(): EulerZyx {
+    return eulerFromQuaternion(this.state, QW, this.euler);
+  }
+}

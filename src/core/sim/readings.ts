@@ -1,0 +1,90 @@
+/**
+ * Answers of the Tello read commands (`battery?` …), as plain numbers or Tello's `key:value;` lists
+ * (clients such as djitellopy parse the numbers with int(): no units in the answers).
+ */
+import type { ReadQuery } from '../commands/command.ts';
+import type { Atmosphere } from '../environment/types.ts';
+import { DEG_PER_RAD } from '../math/angles.ts';
+import { GRAVITY_MPS2 } from '../vehicle/airframe.ts';
+import type { Drone } from './drone.ts';
+
+export interface ReadContext {
+  readonly atmosphere: Atmosphere;
+  /** Surface height under a point, m. */
+  surfaceBelow(x: number, y: number, z: number): number;
+}
+
+/** The ToF sensor reads at least this, cm (a Tello on the ground reports 10). */
+const MIN_TOF_CM = 10;
+/** Simulated Wi-Fi SNR at the origin, dB, falling 20 dB per decade of distance beyond 10 m. */
+const WIFI_SNR_AT_ORIGIN_DB = 90;
+
+/** The tenth of a g Tello reports accelerations in: 1 unit = 0.001 g. */
+const MILLI_G = GRAVITY_MPS2 / 1000;
+
+const round = (v: number): string => String(Math.round(v) + 0); // + 0 turns −0 into 0
+
+/** Serial number: stable per drone id (FNV-1a hash), Tello-like. */
+function serialNumber(id: string): string {
+  let hash = 0x811c9dc5;
+  for (let i = 0; i < id.length; i++) hash = Math.imul(hash ^ id.charCodeAt(i), 0x01000193) >>> 0;
+  return `0TQSIM${hash.toString(16).toUpperCase().padStart(8, '0')}`;
+}
+
+export function readValue(query: ReadQuery, drone: Drone, ctx: ReadContext): string {
+  switch (query) {
+    case 'battery':
+      return round(drone.battery.percent);
+    case 'speed':
+      return round(drone.speedCmPerS);
+    case 'height':
+      return round(Math.max(0, drone.z - drone.takeoffSurfaceM) * 100);
+    case 'attitude': {
+      const e = drone.attitude();
+      return `pitch:${round(e.pitch * DEG_PER_RAD)};roll:${round(e.roll * DEG_PER_RAD)};yaw:${round(e.yaw * DEG_PER_RAD)};`;
+    }
+    case 'baro':
+      return (ctx.atmosphere.altitudeM + drone.z).toFixed(2);
+    case 'tof': {
+      const below = drone.z - ctx.surfaceBelow(drone.x, drone.y, drone.z);
+      return round(Math.max(MIN_TOF_CM, below * 100));
+    }
+    case 'time':
+      return round(drone.motorTimeS);
+    case 'temp':
+      return round(ctx.atmosphere.temperatureC);
+    case 'acceleration': {
+      const [ax, ay, az] = bodySpecificForceFrd(drone);
+      return `agx:${(ax / MILLI_G).toFixed(2)};agy:${(ay / MILLI_G).toFixed(2)};agz:${(az / MILLI_G).toFixed(2)};`;
+    }
+    case 'wifi': {
+      const distance = Math.hypot(drone.x, drone.y, drone.z);
+      return round(WIFI_SNR_AT_ORIGIN_DB - 20 * Math.log10(Math.max(1, distance / 10)));
+    }
+    case 'sdk':
+      return '20';
+    case 'sn':
+      return serialNumber(drone.id);
+  }
+}
+
+/**
+ * What an IMU measures: specific force (acceleration minus gravity), in Tello's body axes (x forward,
+ * y right, z down), m/s². At rest it reads (0, 0, −g), i.e. agz ≈ −1000.
+ */
+export function bodySpecificForceFrd(drone: Drone): [number, number, number] {
+  const s = drone.state;
+  const a = drone.accelerationWorld;
+  const fx = a[0] ?? 0;
+  const fy = a[1] ?? 0;
+  const fz = (a[2] ?? 0) + GRAVITY_MPS2;
+  const qw = s[6] ?? 1;
+  const qx = s[7] ?? 0;
+  const qy = s[8] ?? 0;
+  const qz = s[9] ?? 0;
+  // World → body FLU is the transpose of the attitude matrix.
+  const bx = (1 - 2 * (qy * qy + qz * qz)) * fx + 2 * (qx * qy + qw * qz) * fy + 2 * (qx * qz - qw * qy) * fz;
+  const by = 2 * (qx * qy - qw * qz) * fx + (1 - 2 * (qx * qx + qz * qz)) * fy + 2 * (qy * qz + qw * qx) * fz;
+  const bz = 2 * (qx * qz + qw * qy) * fx + 2 * (qy * qz - qw * qx) * fy + (1 - 2 * (qx * qx + qy * qy)) * fz;
+  return [bx, -by, -bz];
+}

@@ -1,0 +1,278 @@
+/**
+ * What each drone command does in flight: a task started when it reaches the head of the drone's
+ * queue and updated every control period until it answers (paper §4.4: "returning when completing
+ * instructions"; Tello: motion commands answer when the motion has finished).
+ */
+import type { DroneCommand } from '../commands/command.ts';
+import { RAD_PER_DEG } from '../math/angles.ts';
+import { VX, VY, VZ, WZ } from '../vehicle/state.ts';
+import type { Drone } from './drone.ts';
+import { curvePath, type CurvePath } from './curve.ts';
+import { flipManeuver } from './flip.ts';
+import { readValue, type ReadContext } from './readings.ts';
+
+export interface TaskContext extends ReadContext {
+  readonly timeS: number;
+  readonly controlPeriodS: number;
+  /** Surface height under a point, m. */
+  surfaceBelow(x: number, y: number, z: number): number;
+}
+
+/** A reply text ends the task; undefined means it is still running. */
+export type TaskResult = string | undefined;
+
+export interface Task {
+  start(drone: Drone, ctx: TaskContext): TaskResult;
+  update(drone: Drone, ctx: TaskContext): TaskResult;
+}
+
+/** Arrival tolerances of motion commands. */
+export const ARRIVAL = {
+  positionM: 0.05,
+  speedMps: 0.1,
+  yawRad: 1 * RAD_PER_DEG,
+  yawRateRadPerS: 5 * RAD_PER_DEG,
+  /** A motion that has not arrived after (expected time × factor + margin) answers `error Run timeout`. */
+  timeoutFactor: 3,
+  timeoutMarginS: 15,
+} as const;
+
+/** Lowest height above the surface that a move may aim for, m. */
+const MIN_TARGET_HEIGHT_M = 0.1;
+/** Yaw rate at full `rc` yaw stick, rad/s. */
+const RC_MAX_YAW_RATE_RAD_PER_S = 90 * RAD_PER_DEG;
+
+const instant = (reply: (drone: Drone, ctx: TaskContext) => string): Task => ({
+  start: reply,
+  update: reply,
+});
+
+function speedOf(drone: Drone): number {
+  return Math.hypot(drone.state[VX] ?? 0, drone.state[VY] ?? 0, drone.state[VZ] ?? 0);
+}
+
+function arrivedAt(drone: Drone, x: number, y: number, z: number): boolean {
+  return (
+    Math.hypot(drone.x - x, drone.y - y, drone.z - z) < ARRIVAL.positionM && speedOf(drone) < ARRIVAL.speedMps
+  );
+}
+
+function yawArrived(drone: Drone): boolean {
+  const error = drone.setpoint.targetYawRad - drone.controller.yawUnwrappedRad;
+  return Math.abs(error) < ARRIVAL.yawRad && Math.abs(drone.state[WZ] ?? 0) < ARRIVAL.yawRateRadPerS;
+}
+
+/** Flies the setpoint to a world point at a speed and waits for arrival (all straight moves). */
+function flyTo(target: (drone: Drone) => [number, number, number], speedCmPerS: number | undefined): Task {
+  let deadline = 0;
+  return {
+    start(drone, ctx) {
+      const [x, y, z] = target(drone);
+      if (z < ctx.surfaceBelow(x, y, drone.z) + MIN_TARGET_HEIGHT_M)
+        return 'error out of range: target is below the surface';
+      const sp = drone.setpoint;
+      const speedMps = (speedCmPerS ?? drone.speedCmPerS) / 100;
+      const distance = Math.hypot(x - sp.targetX, y - sp.targetY, z - sp.targetZ);
+      sp.mode = 'position';
+      sp.targetX = x;
+      sp.targetY = y;
+      sp.targetZ = z;
+      sp.speedLimitMps = speedMps;
+      sp.descentRateMps = 0;
+      sp.velocityX = sp.velocityY = sp.velocityZ = 0;
+      deadline =
+        ctx.timeS + (distance / Math.min(speedMps, 2.5)) * ARRIVAL.timeoutFactor + ARRIVAL.timeoutMarginS;
+      return undefined;
+    },
+    update(drone, ctx) {
+      const sp = drone.setpoint;
+      if (arrivedAt(drone, sp.targetX, sp.targetY, sp.targetZ) && yawArrived(drone)) return 'ok';
+      return ctx.timeS > deadline ? 'error Run timeout' : undefined;
+    },
+  };
+}
+
+/** Body-frame offset (x forward, y left, z up, m) added to the current setpoint, rotated by its yaw. */
+function relative(xM: number, yM: number, zM: number): (drone: Drone) => [number, number, number] {
+  return (drone) => {
+    const sp = drone.setpoint;
+    const c = Math.cos(sp.targetYawRad);
+    const s = Math.sin(sp.targetYawRad);
+    return [sp.targetX + c * xM - s * yM, sp.targetY + s * xM + c * yM, sp.targetZ + zM];
+  };
+}
+
+const MOVE_AXES = {
+  forward: [1, 0, 0],
+  back: [-1, 0, 0],
+  left: [0, 1, 0],
+  right: [0, -1, 0],
+  up: [0, 0, 1],
+  down: [0, 0, -1],
+} as const;
+
+function takeoff(): Task {
+  let deadline = 0;
+  return {
+    start(drone, ctx) {
+      drone.takeoffSurfaceM = ctx.surfaceBelow(drone.x, drone.y, drone.z);
+      drone.holdHere();
+      drone.setpoint.targetZ = drone.takeoffSurfaceM + drone.airframe.takeoffHeightM;
+      drone.controller.reset(drone.state);
+      drone.phase = 'flying';
+      deadline = ctx.timeS + 20;
+      return undefined;
+    },
+    update(drone, ctx) {
+      const sp = drone.setpoint;
+      if (arrivedAt(drone, sp.targetX, sp.targetY, sp.targetZ)) return 'ok';
+      return ctx.timeS > deadline ? 'error Run timeout' : undefined;
+    },
+  };
+}
+
+function land(): Task {
+  return {
+    start(drone) {
+      if (drone.phase === 'openLoop') {
+        drone.controller.reset(drone.state);
+        drone.phase = 'flying';
+      }
+      drone.holdHere();
+      return undefined;
+    },
+    update(drone, ctx) {
+      if (drone.onSurface) {
+        drone.motorsOff();
+        drone.phase = 'grounded';
+        return 'ok';
+      }
+      const height = drone.z - ctx.surfaceBelow(drone.x, drone.y, drone.z);
+      // Descend quickly when high, gently near the surface (well below the crash speed).
+      drone.setpoint.descentRateMps = Math.min(1.5, Math.max(0.4, 0.7 * height));
+      return undefined;
+    },
+  };
+}
+
+function rotate(clockwise: boolean, angleDeg: number): Task {
+  let deadline = 0;
+  return {
+    start(drone, ctx) {
+      // ENU yaw is counter-clockwise, so clockwise turns lower it.
+      drone.setpoint.targetYawRad += (clockwise ? -1 : 1) * angleDeg * RAD_PER_DEG;
+      deadline = ctx.timeS + (angleDeg / 30) * ARRIVAL.timeoutFactor + ARRIVAL.timeoutMarginS;
+      return undefined;
+    },
+    update(drone, ctx) {
+      if (yawArrived(drone)) return 'ok';
+      return ctx.timeS > deadline ? 'error Run timeout' : undefined;
+    },
+  };
+}
+
+function curve(command: Extract<DroneCommand, { kind: 'curve' }>): Task {
+  let path: CurvePath | undefined;
+  let travelledM = 0;
+  let deadline = 0;
+  return {
+    start(drone, ctx) {
+      const toWorld = (x: number, y: number, z: number): [number, number, number] =>
+        relative(x / 100, y / 100, z / 100)(drone);
+      const sp = drone.setpoint;
+      const result = curvePath(
+        [sp.targetX, sp.targetY, sp.targetZ],
+        toWorld(command.x1Cm, command.y1Cm, command.z1Cm),
+        toWorld(command.x2Cm, command.y2Cm, command.z2Cm),
+      );
+      if (!result.ok) return `error ${result.error}`;
+      path = result.value;
+      travelledM = 0;
+      sp.speedLimitMps = command.speedCmPerS / 100;
+      deadline =
+        ctx.timeS + (path.lengthM / sp.speedLimitMps) * ARRIVAL.timeoutFactor + ARRIVAL.timeoutMarginS;
+      return undefined;
+    },
+    update(drone, ctx) {
+      if (path === undefined) return 'error no path';
+      const sp = drone.setpoint;
+      const speed = command.speedCmPerS / 100;
+      travelledM = Math.min(path.lengthM, travelledM + speed * ctx.controlPeriodS);
+      const moving = travelledM < path.lengthM;
+      // The carrot moves along the arc; its velocity is fed forward so the soft position loop keeps up.
+      path.pointAt(travelledM, sp, moving ? speed : 0);
+      sp.speedLimitMps = speed * 1.5;
+      if (!moving && arrivedAt(drone, sp.targetX, sp.targetY, sp.targetZ)) return 'ok';
+      return ctx.timeS > deadline ? 'error Run timeout' : undefined;
+    },
+  };
+}
+
+function rc(command: Extract<DroneCommand, { kind: 'rc' }>): Task {
+  return instant((drone) => {
+    const { leftRight, forwardBack, upDown, yaw } = command;
+    if (leftRight === 0 && forwardBack === 0 && upDown === 0 && yaw === 0) {
+      drone.holdHere();
+      return 'ok';
+    }
+    const sp = drone.setpoint;
+    const horizontal = Math.min(drone.speedMps, drone.airframe.maxHorizontalSpeedMps);
+    const forward = (forwardBack / 100) * horizontal;
+    const left = (-leftRight / 100) * horizontal;
+    const heading = drone.controller.yawUnwrappedRad;
+    sp.mode = 'velocity';
+    sp.velocityX = Math.cos(heading) * forward - Math.sin(heading) * left;
+    sp.velocityY = Math.sin(heading) * forward + Math.cos(heading) * left;
+    sp.velocityZ = (upDown / 100) * Math.min(drone.speedMps, drone.airframe.maxVerticalSpeedMps);
+    sp.yawRateRadPerS = (-yaw / 100) * RC_MAX_YAW_RATE_RAD_PER_S;
+    sp.speedLimitMps = horizontal;
+    return 'ok';
+  });
+}
+
+/** The task that carries out a drone command (validated beforehand by `checkDroneCommand`). */
+export function createTask(command: DroneCommand): Task {
+  switch (command.kind) {
+    case 'command':
+    case 'keepalive':
+      return instant(() => 'ok');
+    case 'takeoff':
+      return takeoff();
+    case 'land':
+      return land();
+    case 'move': {
+      const [ax, ay, az] = MOVE_AXES[command.direction];
+      const d = command.distanceCm / 100;
+      return flyTo(relative(ax * d, ay * d, az * d), undefined);
+    }
+    case 'go':
+      return flyTo(relative(command.xCm / 100, command.yCm / 100, command.zCm / 100), command.speedCmPerS);
+    case 'goto':
+      return flyTo(() => [command.xCm / 100, command.yCm / 100, command.zCm / 100], command.speedCmPerS);
+    case 'rotate':
+      return rotate(command.clockwise, command.angleDeg);
+    case 'curve':
+      return curve(command);
+    case 'flip':
+      return flipManeuver(command.direction);
+    case 'speed':
+      return instant((drone) => {
+        drone.speedCmPerS = command.speedCmPerS;
+        return 'ok';
+      });
+    case 'rc':
+      return rc(command);
+    case 'read':
+      return instant((drone, ctx) => readValue(command.query, drone, ctx));
+    case 'motors':
+      return instant((drone) => {
+        drone.phase = 'openLoop';
+        drone.rotorCommand.set(command.rotorSpeedsRadPerS);
+        return 'ok';
+      });
+    case 'emergency':
+    case 'stop':
+      // Handled at once by the simulation, never queued.
+      return instant(() => 'ok');
+  }
+}

@@ -1,0 +1,138 @@
+/**
+ * Newton–Euler rigid-body dynamics of a quadrotor (paper §3.2), as a derivative function on typed arrays:
+ * `derivative(state, input, model, out)` writes d(state)/dt into `out` and allocates nothing.
+ *
+ * Forces (world ENU): rotor thrust along body z (paper eqs. 4, 11), rotor side thrust and edgewise extra
+ * lift in wind (§3.2.2, Table 1), linear drag relative to the air (eqs. 10, 13), gravity (eq. 8);
+ * together the paper's eqs. 14–16. Moments (body FLU, about the CoG): arm moments of every rotor force
+ * (eq. 7), counter-torques (eqs. 5, 12), the gyroscopic moment of each spinning rotor (eq. 6), the drag
+ * acting at the geometric centre, and — through the CoG offset of the arms — the paper's eq. 9 (the
+ * paper writes d × G about the geometric centre; taken about the CoG the same offset shifts every
+ * lever arm instead, which balances identically in hover and is the right rigid-body form in flight).
+ */
+import { RAD_PER_S_PER_RPM } from '../math/angles.ts';
+import { edgewiseLiftGain, tableSideThrustN } from './sideThrust.ts';
+import type { VehicleModel } from './model.ts';
+import { QW, QX, QY, QZ, ROTOR0, VX, VY, VZ, WX, WY, WZ } from './state.ts';
+
+/** What the environment and the controller give the physics for one step. */
+export interface PhysicsInput {
+  /** ρ/ρ0 (paper §3.2.3). */
+  densityRatio: number;
+  /** Air velocity, world ENU, m/s. */
+  windX: number;
+  windY: number;
+  windZ: number;
+  /** Commanded rotor speeds, rad/s (held for the step). */
+  readonly rotorCommand: Float64Array;
+}
+
+const RPM_PER_RAD_PER_S = 1 / RAD_PER_S_PER_RPM;
+
+export function derivative(s: Float64Array, input: PhysicsInput, m: VehicleModel, out: Float64Array): void {
+  const qw = s[QW] ?? 1;
+  const qx = s[QX] ?? 0;
+  const qy = s[QY] ?? 0;
+  const qz = s[QZ] ?? 0;
+  const vx = s[VX] ?? 0;
+  const vy = s[VY] ?? 0;
+  const vz = s[VZ] ?? 0;
+  const p = s[WX] ?? 0;
+  const q = s[WY] ?? 0;
+  const r = s[WZ] ?? 0;
+  const sigma = input.densityRatio;
+
+  // Body → world rotation matrix of the unit quaternion (the paper's eq. 3 in ENU/FLU).
+  const r00 = 1 - 2 * (qy * qy + qz * qz);
+  const r01 = 2 * (qx * qy - qw * qz);
+  const r02 = 2 * (qx * qz + qw * qy);
+  const r10 = 2 * (qx * qy + qw * qz);
+  const r11 = 1 - 2 * (qx * qx + qz * qz);
+  const r12 = 2 * (qy * qz - qw * qx);
+  const r20 = 2 * (qx * qz - qw * qy);
+  const r21 = 2 * (qy * qz + qw * qx);
+  const r22 = 1 - 2 * (qx * qx + qy * qy);
+
+  // Velocity of the air relative to the drone, world and body.
+  const ax = input.windX - vx;
+  const ay = input.windY - vy;
+  const az = input.windZ - vz;
+  const abx = r00 * ax + r10 * ay + r20 * az;
+  const aby = r01 * ax + r11 * ay + r21 * az;
+  const abz = r02 * ax + r12 * ay + r22 * az;
+  const inPlane = Math.sqrt(abx * abx + aby * aby);
+  const ux = inPlane > 1e-9 ? abx / inPlane : 0;
+  const uy = inPlane > 1e-9 ? aby / inPlane : 0;
+
+  const lag = m.motorTimeConstantS;
+  let fx = 0;
+  let fy = 0;
+  let fz = 0;
+  let mx = 0;
+  let my = 0;
+  let mz = 0;
+  let rotorMomentum = 0; // Σ J_M·ω_i along body z, kg·m²/s
+  for (let i = 0; i < 4; i++) {
+    const w = lag > 0 ? (s[ROTOR0 + i] ?? 0) : (input.rotorCommand[i] ?? 0);
+    const spin = m.spin[i] ?? 0;
+    const thrust0 = sigma * m.thrustCoefficient * w * w; // paper eq. 11
+    const side = sigma * m.sideThrustScale * tableSideThrustN(w * RPM_PER_RAD_PER_S, inPlane); // Table 1
+    const lift = thrust0 * (1 + m.sideThrustScale * edgewiseLiftGain(w, inPlane, m.propellerRadiusM));
+    const hx = side * ux;
+    const hy = side * uy;
+    fx += hx;
+    fy += hy;
+    fz += lift;
+    const rx = m.rotorX[i] ?? 0;
+    const ry = m.rotorY[i] ?? 0;
+    const rz = m.rotorZ[i] ?? 0;
+    // Arm moment R_i × F_i (paper eq. 7).
+    mx += ry * lift - rz * hy;
+    my += rz * hx - rx * lift;
+    mz += rx * hy - ry * hx;
+    // Counter-torque (paper eq. 12): clockwise rotors (spin +1) push the body counter-clockwise.
+    mz += spin * sigma * m.torqueCoefficient * w * w;
+    // A clockwise rotor's angular momentum points down (−z).
+    rotorMomentum -= spin * m.rotorInertiaKgM2 * w;
+    if (lag > 0) {
+      const wDot = ((input.rotorCommand[i] ?? 0) - w) / lag;
+      out[ROTOR0 + i] = wDot;
+      // Spinning a rotor up turns the body the other way.
+      mz += spin * m.rotorInertiaKgM2 * wDot;
+    } else {
+      out[ROTOR0 + i] = 0;
+    }
+  }
+  // Gyroscopic moment of the rotors, −Ω × h (paper eq. 6).
+  mx -= q * rotorMomentum;
+  my += p * rotorMomentum;
+
+  // Body drag at the geometric centre (paper eq. 13), body frame.
+  const dragK = sigma * m.dragCoefficient;
+  const dbx = dragK * abx;
+  const dby = dragK * aby;
+  const dbz = dragK * abz;
+  mx += m.centreY * dbz - m.centreZ * dby;
+  my += m.centreZ * dbx - m.centreX * dbz;
+  mz += m.centreX * dby - m.centreY * dbx;
+
+  // Translational acceleration, world (paper eqs. 14–16).
+  const invMass = 1 / m.massKg;
+  out[0] = vx;
+  out[1] = vy;
+  out[2] = vz;
+  out[VX] = (r00 * fx + r01 * fy + r02 * fz + dragK * ax) * invMass;
+  out[VY] = (r10 * fx + r11 * fy + r12 * fz + dragK * ay) * invMass;
+  out[VZ] = (r20 * fx + r21 * fy + r22 * fz + dragK * az) * invMass - m.gravityMps2;
+
+  // Quaternion kinematics q̇ = ½·q ⊗ (0, Ω) (the paper's eq. 2 without its singularity).
+  out[QW] = -0.5 * (qx * p + qy * q + qz * r);
+  out[QX] = 0.5 * (qw * p + qy * r - qz * q);
+  out[QY] = 0.5 * (qw * q + qz * p - qx * r);
+  out[QZ] = 0.5 * (qw * r + qx * q - qy * p);
+
+  // Euler's rotation equations, principal axes.
+  out[WX] = (mx - (m.jz - m.jy) * q * r) / m.jx;
+  out[WY] = (my - (m.jx - m.jz) * r * p) / m.jy;
+  out[WZ] = (mz - (m.jy - m.jx) * p * q) / m.jz;
+}

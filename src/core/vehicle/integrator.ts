@@ -1,0 +1,45 @@
+/**
+ * Fixed-step classical Runge–Kutta (RK4) integration of the rigid-body state. Inputs (rotor commands,
+ * wind, density) are held over the step: the zero-order hold between the 20 ms controller and the
+ * physics step (default 1 ms). Scratch buffers live in the integrator, so a step allocates nothing.
+ */
+import { derivative, type PhysicsInput } from './dynamics.ts';
+import type { VehicleModel } from './model.ts';
+import { QW, QX, QY, QZ, ROTOR0, STATE_SIZE } from './state.ts';
+
+export class Rk4Integrator {
+  private readonly k1 = new Float64Array(STATE_SIZE);
+  private readonly k2 = new Float64Array(STATE_SIZE);
+  private readonly k3 = new Float64Array(STATE_SIZE);
+  private readonly k4 = new Float64Array(STATE_SIZE);
+  private readonly stage = new Float64Array(STATE_SIZE);
+
+  /** Advances `state` in place by `dtS` seconds. */
+  step(state: Float64Array, input: PhysicsInput, model: VehicleModel, dtS: number): void {
+    const { k1, k2, k3, k4, stage } = this;
+    derivative(state, input, model, k1);
+    for (let i = 0; i < STATE_SIZE; i++) stage[i] = (state[i] ?? 0) + 0.5 * dtS * (k1[i] ?? 0);
+    derivative(stage, input, model, k2);
+    for (let i = 0; i < STATE_SIZE; i++) stage[i] = (state[i] ?? 0) + 0.5 * dtS * (k2[i] ?? 0);
+    derivative(stage, input, model, k3);
+    for (let i = 0; i < STATE_SIZE; i++) stage[i] = (state[i] ?? 0) + dtS * (k3[i] ?? 0);
+    derivative(stage, input, model, k4);
+    const sixth = dtS / 6;
+    for (let i = 0; i < STATE_SIZE; i++) {
+      state[i] =
+        (state[i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
+    }
+    if (model.motorTimeConstantS <= 0) {
+      for (let i = 0; i < 4; i++) state[ROTOR0 + i] = input.rotorCommand[i] ?? 0;
+    }
+    const w = state[QW] ?? 1;
+    const x = state[QX] ?? 0;
+    const y = state[QY] ?? 0;
+    const z = state[QZ] ?? 0;
+    const norm = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
+    state[QW] = w * norm;
+    state[QX] = x * norm;
+    state[QY] = y * norm;
+    state[QZ] = z * norm;
+  }
+}

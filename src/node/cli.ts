@@ -1,0 +1,93 @@
+/**
+ * `quadsim run <scene.json> [--script <file>] [--duration <s>] [--rate <Hz>] [--out <file.csv>] [--seed <n>]`
+ * Exit 0 on success; 2 on bad arguments, a bad scene or a bad script (every problem on stderr, nothing run).
+ */
+import { createWriteStream, readFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { runHeadless } from './run.ts';
+
+const USAGE =
+  'usage: quadsim run <scene.json> [--script <file>] [--duration <s>] [--rate <Hz>] [--out <file.csv>] [--seed <n>]';
+
+function fail(problems: readonly string[]): number {
+  for (const p of problems) process.stderr.write(`${p}\n`);
+  return 2;
+}
+
+function readText(path: string, what: string): { text: string } | { problem: string } {
+  try {
+    return { text: readFileSync(path, 'utf8') };
+  } catch (e) {
+    return { problem: `${what}: cannot read ${path}: ${e instanceof Error ? e.message : String(e)}` };
+  }
+}
+
+function positive(
+  name: string,
+  text: string | undefined,
+  integer: boolean,
+  problems: string[],
+): number | undefined {
+  if (text === undefined) return undefined;
+  const value = Number(text);
+  const bad =
+    text.trim() === '' ||
+    !Number.isFinite(value) ||
+    (integer ? !Number.isInteger(value) || value < 0 : value <= 0);
+  if (bad) problems.push(`--${name}: expected ${integer ? 'an integer ≥ 0' : 'a number > 0'}, got '${text}'`);
+  return bad ? undefined : value;
+}
+
+export async function main(argv: readonly string[]): Promise<number> {
+  let parsed;
+  try {
+    parsed = parseArgs({
+      args: [...argv],
+      allowPositionals: true,
+      options: {
+        script: { type: 'string' },
+        duration: { type: 'string' },
+        rate: { type: 'string' },
+        out: { type: 'string' },
+        seed: { type: 'string' },
+        help: { type: 'boolean', short: 'h' },
+      },
+    });
+  } catch (e) {
+    return fail([e instanceof Error ? e.message : String(e), USAGE]);
+  }
+  const { values, positionals } = parsed;
+  if (values.help === true) {
+    process.stdout.write(`${USAGE}\n`);
+    return 0;
+  }
+  const [verb, scenePath, ...extra] = positionals;
+  if (verb !== 'run' || scenePath === undefined || extra.length > 0) return fail([USAGE]);
+  const problems: string[] = [];
+  const durationS = positive('duration', values.duration, false, problems);
+  const rateHz = positive('rate', values.rate, false, problems) ?? 50;
+  const seed = positive('seed', values.seed, true, problems);
+  const scene = readText(scenePath, 'scene');
+  if ('problem' in scene) problems.push(scene.problem);
+  const script = values.script === undefined ? undefined : readText(values.script, 'script');
+  if (script !== undefined && 'problem' in script) problems.push(script.problem);
+  if (problems.length > 0 || 'problem' in scene || (script !== undefined && 'problem' in script))
+    return fail(problems);
+
+  const csvStream = values.out === undefined ? undefined : createWriteStream(values.out);
+  const lines: string[] = [];
+  const result = runHeadless({
+    sceneText: scene.text,
+    scriptText: script?.text,
+    durationS,
+    rateHz,
+    seed,
+    out: (line) => lines.push(line),
+    csv: csvStream === undefined ? undefined : (line) => csvStream.write(`${line}\n`),
+  });
+  process.stdout.write(lines.length > 0 ? `${lines.join('\n')}\n` : '');
+  if (csvStream !== undefined) await new Promise<void>((resolve) => csvStream.end(resolve));
+  return result.ok ? 0 : fail(result.problems);
+}
+
+process.exitCode = await main(process.argv.slice(2));

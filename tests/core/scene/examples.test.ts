@@ -1,0 +1,118 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { sceneJsonSchema } from '../../../src/core/scene/jsonSchema.ts';
+import { parseSceneText } from '../../../src/core/scene/load.ts';
+import { APC_450_AIRFRAME } from '../../../src/core/vehicle/airframe.ts';
+import { exampleScenes, SCENES_DIR, SCHEMA_FILE, sceneOf } from './helpers.ts';
+
+const load = (file: string) => sceneOf(parseSceneText(readFileSync(`${SCENES_DIR}/${file}`, 'utf8')));
+
+describe('example scenes (scenes/*.json)', () => {
+  const files = exampleScenes();
+
+  it('includes the documented examples', () => {
+    const names = files.map(([f]) => f);
+    for (const f of ['default.json', 'wind-gust.json', 'side-wind.json', 'west-wind.json', 'thin-air.json']) {
+      expect(names).toContain(f);
+    }
+    expect(names.length).toBeGreaterThanOrEqual(10);
+  });
+
+  it.each(files)('%s loads without problems and names the schema', (_file, text) => {
+    sceneOf(parseSceneText(text));
+    expect((JSON.parse(text) as { $schema?: unknown }).$schema).toBe('./scene.schema.json');
+  });
+
+  it('default.json resolves to the Table 2 airframe, Table 5 air, clear weather, defaults', () => {
+    const s = load('default.json');
+    expect(s.drones).toHaveLength(1);
+    const d = s.drones[0];
+    expect(d?.id).toBe('alpha');
+    expect(d?.airframe).toEqual(APC_450_AIRFRAME);
+    expect(d?.airframe.massKg).toBe(1.5);
+    expect(d?.airframe.armLengthM).toBe(0.225);
+    expect(d?.airframe.thrustCoefficient).toBe(1.253e-5);
+    expect(d?.airframe.torqueCoefficient).toBe(1.852e-7);
+    expect(d?.airframe.rotorInertiaKgM2).toBe(5.51e-5);
+    expect(d?.airframe.dragCoefficient).toBe(6.579e-2);
+    expect(d?.airframe.inertiaKgM2).toEqual([1.318e-2, 1.318e-2, 2.365e-2]);
+    expect(d?.airframe.maxRotorSpeedRadPerS).toBeCloseTo(694.74, 2);
+    expect(d?.airframe.maxHorizontalSpeedMps).toBe(12.3);
+    expect(d?.positionWorldM).toEqual([0, 0, 0]);
+    expect(d?.yawRad).toBe(0);
+    expect(s.atmosphere).toEqual({ temperatureC: 25, pressureKPa: 101.325 });
+    expect(s.weather).toEqual({ kind: 'clear', intensity: 0 });
+    expect(s.wind).toEqual({ speedMps: 0, fromDeg: 0, changes: [], turbulence: undefined });
+    expect(s.simulation).toEqual({ physicsStepS: 0.001, controlPeriodS: 0.02, seed: 1 });
+  });
+
+  it('wind-gust.json: hover at 10 m facing east, 8 m/s from the west (behind) at 2 s', () => {
+    const s = load('wind-gust.json');
+    expect(s.drones[0]?.positionWorldM).toEqual([0, 0, 10]);
+    expect(s.drones[0]?.yawRad).toBe(0);
+    expect(s.wind.speedMps).toBe(0);
+    expect(s.wind.changes).toEqual([{ atS: 2, speedMps: 8, fromDeg: 270 }]);
+  });
+
+  it('side-wind.json: facing north-east, wind from its left (north-west, 315°) at 2 s', () => {
+    const s = load('side-wind.json');
+    expect(s.drones[0]?.yawRad).toBeCloseTo(Math.PI / 4, 12);
+    expect(s.drones[0]?.positionWorldM[2]).toBe(5);
+    expect(s.wind.changes).toEqual([{ atS: 2, speedMps: 5, fromDeg: 315 }]);
+  });
+
+  it('the other examples carry their documented settings', () => {
+    expect(load('west-wind.json').wind).toMatchObject({ speedMps: 5, fromDeg: 270 });
+    expect(load('thin-air.json').atmosphere).toEqual({ temperatureC: 35, pressureKPa: 90 });
+    expect(load('high-altitude.json').atmosphere).toEqual({ altitudeM: 3000 });
+    expect(load('turbulence.json').wind).toMatchObject({
+      speedMps: 6,
+      turbulence: { intensityMps: 1.5, lengthScaleM: 200 },
+    });
+    expect(load('three-drones.json').drones.map((d) => d.id)).toEqual(['alpha', 'bravo', 'charlie']);
+    expect(load('weather-snow.json').weather).toEqual({ kind: 'snow', intensity: 0.8 });
+    expect(load('weather-snow.json').atmosphere).toEqual({ temperatureC: -5 });
+    const plus = load('plus-frame.json').drones[0]?.airframe;
+    expect(plus?.frame).toBe('plus');
+    expect(plus?.cogOffsetM).toEqual([0.01, 0.005, 0]);
+    expect(plus?.name).toBe(APC_450_AIRFRAME.name);
+    expect(plus?.massKg).toBe(APC_450_AIRFRAME.massKg);
+  });
+});
+
+describe('scenes/scene.schema.json', () => {
+  it('is what the exporter produces now (run `npm run schema` when this fails)', () => {
+    expect(JSON.parse(readFileSync(SCHEMA_FILE, 'utf8'))).toEqual(sceneJsonSchema());
+  });
+
+  it('forbids unknown keys on every object', () => {
+    const walk = (node: unknown, path: string): string[] => {
+      if (typeof node !== 'object' || node === null) return [];
+      const rec = node as Record<string, unknown>;
+      const here = rec['type'] === 'object' && rec['additionalProperties'] !== false ? [path] : [];
+      return [...here, ...Object.entries(rec).flatMap(([k, v]) => walk(v, `${path}/${k}`))];
+    };
+    expect(walk(sceneJsonSchema(), '#')).toEqual([]);
+  });
+
+  it('accepts every example scene (with ajv when it is installed)', async () => {
+    const specifier = 'ajv';
+    let AjvCtor: unknown;
+    try {
+      const mod: unknown = await import(/* @vite-ignore */ specifier);
+      AjvCtor = (mod as { default?: unknown }).default ?? mod;
+    } catch {
+      return; // no validator installed: nothing to check
+    }
+    type Validate = ((data: unknown) => boolean) & { errors?: unknown };
+    const ajv = new (AjvCtor as new (o: object) => { compile(s: object): Validate })({ allErrors: true });
+    const validate = ajv.compile(sceneJsonSchema());
+    for (const [file, text] of exampleScenes()) {
+      const valid = validate(JSON.parse(text));
+      expect(valid ? null : { file, errors: validate.errors }).toBeNull();
+    }
+    expect(validate({ metadata: { name: 'x' }, environment: {}, initial: { drones: [] }, weather: {} })).toBe(
+      false,
+    );
+  });
+});
