@@ -32,9 +32,15 @@ export default tseslint.config(
         'error',
         {
           patterns: [
-            { group: ['node:*', 'fs', 'path', 'os', 'dgram', 'child_process'], message: 'core is pure: no Node APIs' },
+            {
+              group: ['node:*', 'fs', 'path', 'os', 'dgram', 'child_process'],
+              message: 'core is pure: no Node APIs',
+            },
             { group: ['three', 'three/*'], message: 'core never imports the renderer' },
-            { group: ['**/node/**', '**/view/**', '**/worker/**', '**/app/**'], message: 'core imports nothing from the hosts' },
+            {
+              group: ['**/node/**', '**/view/**', '**/worker/**', '**/app/**'],
+              message: 'core imports nothing from the hosts',
+            },
           ],
         },
       ],

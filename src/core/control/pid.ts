@@ -38,8 +38,8 @@ export class IncrementalPid {
     else if (u < this.minOutput) u = this.minOutput;
     // Anti-windup: keep the sum only if the output is not pushed further into its limit by it.
     const winding = (unclamped > this.maxOutput && e > 0) || (unclamped < this.minOutput && e < 0);
-    if (!winding) this.errorSum = sum;
-    this.previousError = e;
+    if (!winding) this.errorSum = Math.abs(sum) > 1e-30 ? sum : 0;
+    this.previousError = Math.abs(e) > 1e-30 ? e : 0; // never subnormal (slow arithmetic)
     return u;
   }
 

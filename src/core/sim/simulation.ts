@@ -15,7 +15,6 @@ import { Environment } from '../environment/environment.ts';
 import type { Atmosphere } from '../environment/types.ts';
 import { REFERENCE_DENSITY_KG_PER_M3 } from '../vehicle/airframe.ts';
 import type { PhysicsInput } from '../vehicle/dynamics.ts';
-import { PX } from '../vehicle/state.ts';
 import type { Scene } from '../scene/scene.ts';
 import { checkDroneCommand, projectQueue } from './checks.ts';
 import { Drone, type QueuedCommand } from './drone.ts';
@@ -342,7 +341,8 @@ export class Simulation {
     const input = this.input;
     input.densityRatio = densityRatio;
     for (const drone of this.drones) {
-      env.wind.velocityWorld(this.wind, drone.state.subarray(PX, PX + 3));
+      // The state starts with the position (PX = 0), so it is the position argument: no view allocated.
+      env.wind.velocityWorld(this.wind, drone.state);
       input.windX = this.wind[0] ?? 0;
       input.windY = this.wind[1] ?? 0;
       input.windZ = this.wind[2] ?? 0;

@@ -7,6 +7,9 @@ import { derivative, type PhysicsInput } from './dynamics.ts';
 import type { VehicleModel } from './model.ts';
 import { QW, QX, QY, QZ, ROTOR0, STATE_SIZE } from './state.ts';
 
+/** Magnitudes below this are physically zero in every state entry (m, m/s, rad/s, quaternion). */
+const TINY = 1e-30;
+
 export class Rk4Integrator {
   private readonly k1 = new Float64Array(STATE_SIZE);
   private readonly k2 = new Float64Array(STATE_SIZE);
@@ -26,8 +29,10 @@ export class Rk4Integrator {
     derivative(stage, input, model, k4);
     const sixth = dtS / 6;
     for (let i = 0; i < STATE_SIZE; i++) {
-      state[i] =
-        (state[i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
+      const next = (state[i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
+      // Flush what decays towards zero (a still drone's rates) before it becomes subnormal: subnormal
+      // arithmetic is many times slower on common CPUs.
+      state[i] = next > TINY || next < -TINY ? next : 0;
     }
     if (model.motorTimeConstantS <= 0) {
       for (let i = 0; i < 4; i++) state[ROTOR0 + i] = input.rotorCommand[i] ?? 0;
