@@ -92,9 +92,61 @@ export const APC_450_AIRFRAME: Airframe = {
   avionicsPowerW: 2,
 };
 
+/**
+ * A Tello-like 80 g micro quadrotor (not in the paper; for Tello SDK scripts). Figures from public
+ * specifications where they exist (mass 80–87 g, 3-inch propellers, 1.1 Ah × 3.8 V battery, about
+ * 13 min of flight, SDK speeds 10–100 cm/s); the rest estimated for a frame of that size: thrust-to-
+ * weight 2 at 2600 rad/s, K_Q/K_T = 0.0075 as for small propellers, inertia of an 80 g body with
+ * 5 cm arms. The controller scales Table 4 to it (see `loopScales`).
+ */
+export const TELLO_AIRFRAME: Airframe = {
+  name: 'tello-80g',
+  massKg: 0.087,
+  inertiaKgM2: [6e-5, 6e-5, 1.0e-4],
+  armLengthM: 0.05,
+  thrustCoefficient: 6.31e-8,
+  torqueCoefficient: 4.7e-10,
+  rotorInertiaKgM2: 2e-8,
+  dragCoefficient: 0.012,
+  maxRotorSpeedRadPerS: 2600,
+  maxHorizontalSpeedMps: 8,
+  maxVerticalSpeedMps: 2,
+  cogOffsetM: [0, 0, 0],
+  motorTimeConstantS: 0,
+  propellerRadiusM: 0.038,
+  // H-force scales roughly with disc area × tip speed: (0.038/0.127)² × (hover tip speeds) ≈ 0.1.
+  sideThrustScale: 0.1,
+  frame: 'x',
+  takeoffHeightM: 0.8,
+  speedRangeCmPerS: [10, 100],
+  defaultSpeedCmPerS: 100,
+  crashSpeedMps: 3,
+  batteryWh: 4.18,
+  driveEfficiency: 0.7,
+  avionicsPowerW: 2.5,
+};
+
 /** Every airframe a scene can name. */
 export const AIRFRAMES: Readonly<Record<string, Airframe>> = {
   [APC_450_AIRFRAME.name]: APC_450_AIRFRAME,
+  [TELLO_AIRFRAME.name]: TELLO_AIRFRAME,
 };
 
 export const DEFAULT_AIRFRAME_NAME = APC_450_AIRFRAME.name;
+
+/**
+ * Radius of the sphere a drone occupies for collisions: arm plus propeller, m (the rotor discs reach
+ * that far from the centre).
+ */
+export function collisionRadiusM(airframe: Airframe): number {
+  return airframe.armLengthM + airframe.propellerRadiusM;
+}
+
+/**
+ * The least formation spacing for an airframe, m: 2√2 collision radii, the separation at which
+ * synchronised straight-line moves between optimally assigned slots are guaranteed collision-free
+ * (Turpin et al., CAPT, 2014).
+ */
+export function minFormationSpacingM(airframe: Airframe): number {
+  return 2 * Math.SQRT2 * collisionRadiusM(airframe);
+}
