@@ -14,7 +14,11 @@ function sceneWith(count: number): unknown {
   }));
   return {
     metadata: { name: `bench-${String(count)}` },
-    environment: { temperatureC: 25, pressureKPa: 101.325, wind: { speedMps: 4, fromDeg: 270, turbulence: { intensityMps: 0.5 } } },
+    environment: {
+      temperatureC: 25,
+      pressureKPa: 101.325,
+      wind: { speedMps: 4, fromDeg: 270, turbulence: { intensityMps: 0.5 } },
+    },
     initial: { drones },
     weather: { kind: 'clear' },
   };
@@ -52,5 +56,7 @@ console.log('|---:|---:|---:|');
 for (const r of rows) {
   const droneSteps = (r.drones * r.steps) / r.seconds;
   const realTime = (r.steps * dt) / r.seconds;
-  console.log(`| ${String(r.drones)} | ${Math.round(droneSteps).toLocaleString('en-US')} | ${realTime.toFixed(2)} |`);
+  console.log(
+    `| ${String(r.drones)} | ${Math.round(droneSteps).toLocaleString('en-US')} | ${realTime.toFixed(2)} |`,
+  );
 }

@@ -50,6 +50,7 @@ export function runHeadless(options: RunOptions): RunResult {
         checkScriptTargets(
           script.value,
           scene.value.drones.map((d) => d.id),
+          scene.value.formations.map((f) => f.id),
         ),
       ),
     );

@@ -3,6 +3,7 @@
  * documented extensions). Units here are the language's own (cm, cm/s, degrees) and say so in their
  * names; the simulation converts them to SI when it executes a command.
  */
+import type { FormationShape } from '../formation/types.ts';
 
 /** Read commands of the Tello SDK 2.0 (`battery?` …). */
 export type ReadQuery =
@@ -82,9 +83,32 @@ export type EnvironmentCommand =
   | { readonly kind: 'weather'; readonly weather: WeatherKind; readonly intensity: number }
   | { readonly kind: 'env'; readonly quantity: EnvQuantity; readonly value: number };
 
-export type Command = DroneCommand | EnvironmentCommand;
+/** A shape a running formation can take (`offsets` needs explicit slots, given only in a scene file). */
+export type FormationCommandShape = Exclude<FormationShape, 'offsets'>;
 
-/** Who a command line addresses: no prefix (the only drone, or the environment), one id, or `all`. */
+/**
+ * A command that changes a formation of the scene (paper §4.4, multi-aircraft formation flight); it
+ * names the formation itself and takes no prefix. Spacing in m (SI: formations are not Tello SDK).
+ */
+export type FormationCommand =
+  /** Reshape; `spacingM` (m, > 0, ≤ 100) or undefined = keep the current spacing. */
+  | {
+      readonly kind: 'formationShape';
+      readonly formationId: string;
+      readonly shape: FormationCommandShape;
+      readonly spacingM: number | undefined;
+    }
+  /** Add drones to the formation (1–50 distinct ids), in slot order after the current members. */
+  | { readonly kind: 'formationJoin'; readonly formationId: string; readonly droneIds: readonly string[] }
+  /** Remove one drone from the formation. */
+  | { readonly kind: 'formationLeave'; readonly formationId: string; readonly droneId: string };
+
+export type Command = DroneCommand | EnvironmentCommand | FormationCommand;
+
+/**
+ * Who a command line addresses: no prefix (the only drone, the environment or a formation command),
+ * one id (a drone, or a formation: every member), or `all`.
+ */
 export type Target =
   { readonly kind: 'default' } | { readonly kind: 'all' } | { readonly kind: 'id'; readonly id: string };
 
@@ -98,3 +122,7 @@ export interface ParsedCommand {
 
 export const isEnvironmentCommand = (c: Command): c is EnvironmentCommand =>
   c.kind === 'wind' || c.kind === 'windOff' || c.kind === 'weather' || c.kind === 'env';
+
+/** Whether a command is a formation command (`formation <id> …`); such a command takes no prefix. */
+export const isFormationCommand = (c: Command): c is FormationCommand =>
+  c.kind === 'formationShape' || c.kind === 'formationJoin' || c.kind === 'formationLeave';

@@ -64,6 +64,14 @@ export const formatCommand = (c: Command): string => {
       return `weather ${c.weather} ${nums(c.intensity)}`;
     case 'env':
       return `env ${c.quantity} ${nums(c.value)}`;
+    case 'formationShape': {
+      const spacing = c.spacingM === undefined ? '' : ` ${nums(c.spacingM)}`;
+      return `formation ${c.formationId} ${c.shape}${spacing}`;
+    }
+    case 'formationJoin':
+      return `formation ${c.formationId} join ${c.droneIds.join(' ')}`;
+    case 'formationLeave':
+      return `formation ${c.formationId} leave ${c.droneId}`;
   }
 };
 

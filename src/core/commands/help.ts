@@ -5,6 +5,7 @@
  */
 import { DEFAULT_WEATHER_INTENSITY, LIMITS } from './limits.ts';
 import type { Range } from './limits.ts';
+import { FORMATION_COMMAND_SHAPES } from './parseFormation.ts';
 import { showRange } from './parseTokens.ts';
 
 /** One line of help: how to write it and what it does. */
@@ -22,7 +23,8 @@ export const COMMAND_HELP: readonly CommandHelp[] = [
   // Addressing
   {
     usage: '<id>: <command>',
-    description: 'send to one drone (id: a-z then a-z 0-9 _ -, up to 32, any case)',
+    description:
+      'send to one drone, or to every member of the formation with that id (id: a-z then a-z 0-9 _ -, up to 32, any case)',
   },
   { usage: 'all: <command>', description: 'send to every drone' },
   // Tello SDK 2.0
@@ -86,6 +88,15 @@ export const COMMAND_HELP: readonly CommandHelp[] = [
     usage: 'env <temperature|pressure|humidity|altitude|density> <value>',
     description: 'set the atmosphere: °C, kPa, %, m or kg/m³ (the rest is estimated); no prefix',
   },
+  {
+    usage: `formation <id> <${FORMATION_COMMAND_SHAPES.join('|')}> [spacing]`,
+    description: `reshape formation <id>; spacing in m, more than 0, at most ${String(LIMITS.formationSpacingMaxM)} (decimals allowed; default: keep the current spacing); no prefix`,
+  },
+  {
+    usage: 'formation <id> join <drone> [<drone> ...]',
+    description: `add 1–${String(LIMITS.formationJoinMaxIds)} drones to formation <id>, after its members; no prefix`,
+  },
+  { usage: 'formation <id> leave <drone>', description: 'take a drone out of formation <id>; no prefix' },
   // Script-only lines (CLI)
   {
     usage: 'wait <seconds>',

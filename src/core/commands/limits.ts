@@ -43,6 +43,10 @@ export const LIMITS = {
   motorRadPerS: { min: 0, max: 10_000 },
   /** Script line `wait s`: simulated seconds, more than 0 and at most this. */
   waitMaxS: 86_400,
+  /** Extension `formation <id> <shape> [spacing]`: spacing, m, more than 0 and at most this. */
+  formationSpacingMaxM: 100,
+  /** Extension `formation <id> join …`: most drone ids in one command. */
+  formationJoinMaxIds: 50,
   /** Longest accepted line, characters (longer lines are refused before parsing). */
   maxLineLength: 256,
   /** Longest drone id, characters. */

@@ -61,10 +61,11 @@ const unknownCommand = (keyword: string, prefixed: boolean): string => {
 
 /**
  * Parses one line of the command language into a typed command (Tello SDK 2.0 forms and ranges, paper
- * Table 3, and the extensions `goto`, `motors`, `wind`, `weather`, `env`).
+ * Table 3, and the extensions `goto`, `motors`, `wind`, `weather`, `env`, `formation`).
  *
  * Keywords are case-insensitive and any whitespace separates words. An optional prefix `id:` addresses
- * one drone and `all:` every drone; environment commands take no prefix. Tello commands take integers
+ * one drone (or every member of the scene's formation with that id) and `all:` every drone;
+ * environment and formation commands take no prefix. Tello commands take integers
  * (cm, degrees, cm/s) as the SDK does; `wind`, `weather`, `env` and `motors` also take plain decimals.
  * Lines over 256 characters are refused. Never throws.
  *
@@ -84,6 +85,7 @@ export const parseCommandLine = (line: string): Result<ParsedCommand, string> =>
   const spec = COMMAND_TABLE.get(keyword);
   if (spec === undefined) return err(unknownCommand(keyword, prefixed));
   if (spec.environment && prefixed) return err('environment commands take no drone prefix');
+  if (spec.formation === true && prefixed) return err('formation commands take no prefix');
   const args = words.slice(1);
   if (!spec.arity.includes(args.length)) {
     return err(`${keyword} takes ${argumentCount(spec)}, got ${String(args.length)}`);

@@ -16,6 +16,7 @@ import type {
 import { DEFAULT_WEATHER_INTENSITY, LIMITS } from './limits.ts';
 import type { Range } from './limits.ts';
 import type { NumberSpec } from './parseTokens.ts';
+import { formation } from './parseFormation.ts';
 import { quote, readArg, readArgs, showRange } from './parseTokens.ts';
 
 /** How one keyword is parsed. */
@@ -28,6 +29,8 @@ export interface CommandSpec {
   readonly arityText?: string;
   /** Environment commands act on the shared scene and take no drone prefix. */
   readonly environment: boolean;
+  /** Formation commands name their formation and take no prefix (absent = false). */
+  readonly formation?: boolean;
   /** Turns the (lower-cased) arguments into a command; called with an allowed number of them. */
   readonly parse: (args: readonly string[]) => Result<Command, string>;
 }
@@ -311,6 +314,7 @@ export const COMMAND_TABLE: ReadonlyMap<string, CommandSpec> = new Map<string, C
   ['wind', wind],
   ['weather', weather],
   ['env', env],
+  ['formation', formation],
 ]);
 
 /** Tello SDK 2.0 commands that exist on a real drone but not in the simulator (video, mission pads, Wi-Fi). */

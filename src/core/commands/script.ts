@@ -6,8 +6,8 @@
  */
 import { err, ok } from '../result.ts';
 import type { Result } from '../result.ts';
-import type { ParsedCommand } from './command.ts';
-import { isEnvironmentCommand } from './command.ts';
+import type { FormationCommand, ParsedCommand } from './command.ts';
+import { isEnvironmentCommand, isFormationCommand } from './command.ts';
 import { LIMITS } from './limits.ts';
 import { parseCommandLine } from './parse.ts';
 import { readNumber, tokenize } from './parseTokens.ts';
@@ -95,25 +95,55 @@ export const parseScript = (text: string): Result<ScriptLine[], ScriptProblem[]>
   return problems.length > 0 ? err(problems) : ok(lines);
 };
 
+/** The ids a formation command names that the scene lacks: the formation, and joining or leaving drones. */
+const formationProblems = (
+  command: FormationCommand,
+  droneIds: ReadonlySet<string>,
+  formationIds: ReadonlySet<string>,
+): string[] => {
+  const problems: string[] = [];
+  if (!formationIds.has(command.formationId)) problems.push(`no such formation '${command.formationId}'`);
+  const named =
+    command.kind === 'formationJoin'
+      ? command.droneIds
+      : command.kind === 'formationLeave'
+        ? [command.droneId]
+        : [];
+  for (const id of named) if (!droneIds.has(id)) problems.push(`no such drone '${id}'`);
+  return problems;
+};
+
 /**
- * Checks a parsed script's drone prefixes against the drones of a scene: a prefix that names no drone
- * is a problem, and so is a drone command without a prefix when the scene has several drones.
- * Environment commands (`wind`, `weather`, `env`) address the scene and are never a problem here.
+ * Checks a parsed script's ids against a scene's drones and formations: a prefix that names neither a
+ * drone nor a formation is a problem, and so is a drone command without a prefix when the scene has
+ * several drones. Environment commands (`wind`, `weather`, `env`) address the scene and are never a
+ * problem here; formation commands are checked for the formation and drone ids they name (one problem
+ * per unknown id). Ids compare case-insensitively.
  */
 export const checkScriptTargets = (
   lines: readonly ScriptLine[],
   droneIds: readonly string[],
+  formationIds: readonly string[] = [],
 ): ScriptProblem[] => {
   const ids = new Set(droneIds.map((id) => id.toLowerCase()));
+  const formations = new Set(formationIds.map((id) => id.toLowerCase()));
   const problems: ScriptProblem[] = [];
   for (const line of lines) {
     if (line.kind !== 'command' || isEnvironmentCommand(line.parsed.command)) continue;
-    const { target } = line.parsed;
+    const { command, target } = line.parsed;
+    if (isFormationCommand(command)) {
+      for (const message of formationProblems(command, ids, formations)) {
+        problems.push({ lineNumber: line.lineNumber, message });
+      }
+      continue;
+    }
     const problem =
       target.kind === 'id'
-        ? ids.has(target.id)
+        ? ids.has(target.id) || formations.has(target.id)
           ? undefined
-          : `no such drone '${target.id}'`
+          : formations.size > 0
+            ? `no such drone or formation '${target.id}'`
+            : `no such drone '${target.id}'`
         : ids.size === 0
           ? 'no drone in the scene'
           : target.kind === 'default' && ids.size > 1

@@ -6,7 +6,14 @@
 
 export type FormationShape = 'line' | 'column' | 'v' | 'grid' | 'circle' | 'offsets';
 
-export const FORMATION_SHAPES: readonly FormationShape[] = ['line', 'column', 'v', 'grid', 'circle', 'offsets'];
+export const FORMATION_SHAPES: readonly FormationShape[] = [
+  'line',
+  'column',
+  'v',
+  'grid',
+  'circle',
+  'offsets',
+];
 
 export interface FormationSpec {
   /** Command prefix id (same syntax as drone ids, distinct from every drone id). */

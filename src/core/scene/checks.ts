@@ -3,7 +3,7 @@
  * input defensively (as `unknown`), so they also run when other parts of the scene are invalid and every
  * problem is reported at once. Paths are relative to the checked node.
  */
-import { AIRFRAMES, DEFAULT_AIRFRAME_NAME, type Airframe } from '../vehicle/airframe.ts';
+import { AIRFRAMES, DEFAULT_AIRFRAME_NAME, collisionRadiusM, type Airframe } from '../vehicle/airframe.ts';
 
 /** A problem found by a cross-field check; `path` is relative to the node that was checked. */
 export interface LocalProblem {
@@ -14,9 +14,11 @@ export interface LocalProblem {
 /** Two drones whose heights differ by less than this count as "at the same height", m. */
 export const SAME_HEIGHT_TOLERANCE_M = 0.5;
 
-const isRecord = (v: unknown): v is Record<string, unknown> =>
+/** Whether `v` is a plain (non-array) object. */
+export const isRecord = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v);
-const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+/** Whether `v` is a finite number. */
+export const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
 
 /** The airframe a (possibly invalid) drone entry names, or the default one. */
 function baseAirframe(name: unknown): Airframe {
@@ -25,6 +27,39 @@ function baseAirframe(name: unknown): Airframe {
   if (found === undefined)
     throw new Error(`default airframe ${DEFAULT_AIRFRAME_NAME} missing from AIRFRAMES`);
   return found;
+}
+
+/** A positive, finite override of `key` in a (possibly invalid) drone entry, if it has one. */
+function positiveOverride(entry: Record<string, unknown>, key: keyof Airframe): number | undefined {
+  const overrides = entry['overrides'];
+  const value = isRecord(overrides) ? overrides[key] : undefined;
+  return isFiniteNumber(value) && value > 0 ? value : undefined;
+}
+
+/**
+ * The airframe of a (possibly invalid) drone entry as far as its size goes: the named (or default)
+ * airframe with the entry's `armLengthM` and `propellerRadiusM` overrides applied when they are valid.
+ */
+export function entrySizedAirframe(entry: Record<string, unknown>): Airframe {
+  const base = baseAirframe(entry['airframe']);
+  return {
+    ...base,
+    armLengthM: positiveOverride(entry, 'armLengthM') ?? base.armLengthM,
+    propellerRadiusM: positiveOverride(entry, 'propellerRadiusM') ?? base.propellerRadiusM,
+  };
+}
+
+/** Collision radius of a (possibly invalid) drone entry, m (`collisionRadiusM`, arm + propeller). */
+export function entryCollisionRadiusM(entry: Record<string, unknown>): number {
+  return collisionRadiusM(entrySizedAirframe(entry));
+}
+
+/** Start position of a (possibly invalid) drone entry, world ENU, m (default the origin). */
+export function entryPositionM(entry: Record<string, unknown>): [number, number, number] | undefined {
+  const pos = entry['position'] ?? { x: 0, y: 0, z: 0 };
+  if (!isRecord(pos)) return undefined;
+  const { x, y, z } = pos;
+  return isFiniteNumber(x) && isFiniteNumber(y) && isFiniteNumber(z) ? [x, y, z] : undefined;
 }
 
 interface Footprint {
@@ -37,16 +72,10 @@ interface Footprint {
 }
 
 function footprint(entry: Record<string, unknown>, index: number): Footprint | undefined {
-  const pos = entry['position'] ?? { x: 0, y: 0, z: 0 };
-  if (!isRecord(pos)) return undefined;
-  const { x, y, z } = pos;
-  if (!isFiniteNumber(x) || !isFiniteNumber(y) || !isFiniteNumber(z)) return undefined;
-  const overrides = entry['overrides'];
-  const overriddenArm = isRecord(overrides) ? overrides['armLengthM'] : undefined;
-  const armLengthM =
-    isFiniteNumber(overriddenArm) && overriddenArm > 0
-      ? overriddenArm
-      : baseAirframe(entry['airframe']).armLengthM;
+  const position = entryPositionM(entry);
+  if (position === undefined) return undefined;
+  const [x, y, z] = position;
+  const armLengthM = positiveOverride(entry, 'armLengthM') ?? baseAirframe(entry['airframe']).armLengthM;
   const id = typeof entry['id'] === 'string' ? entry['id'] : `#${index}`;
   return { index, id, x, y, z, armLengthM };
 }

@@ -119,3 +119,21 @@ export function list<T extends z.ZodType>(
     `expected an array of ${min}…${max} ${noun}, got ${describeValue(issue.input)}`;
   return z.array(element, { error }).min(min, { error }).max(max, { error }).describe(description);
 }
+
+/** One horizontal world coordinate, m (±100 km). */
+const worldCoordinate = (axis: string) =>
+  quantity({ unit: 'm', min: -100000, max: 100000, description: `World ENU ${axis}` });
+
+/**
+ * A point `{x, y, z}` in world ENU (x east, y north, z up), m; z ≥ 0 (at most 10 km) is the height
+ * above the ground plane.
+ */
+export function worldPoint(zDescription: string, description: string) {
+  return z
+    .strictObject({
+      x: worldCoordinate('x (east)'),
+      y: worldCoordinate('y (north)'),
+      z: quantity({ unit: 'm', min: 0, max: 10000, description: zDescription }),
+    })
+    .describe(description);
+}

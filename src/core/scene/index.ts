@@ -10,3 +10,6 @@ export {
 } from './schema.ts';
 export { sceneJsonSchema, sceneJsonSchemaText } from './jsonSchema.ts';
 export { SAME_HEIGHT_TOLERANCE_M } from './checks.ts';
+export { MAX_OBSTACLES } from './obstacles.ts';
+export { MAX_FORMATIONS, MAX_FORMATION_SPACING_M } from './formations.ts';
+export { ON_TOP_TOLERANCE_M } from './obstacleChecks.ts';

@@ -2,8 +2,9 @@
  * The scene file's JSON Schema (paper §4.4), generated from the zod schema so it can never disagree
  * with the loader. Written to `scenes/scene.schema.json` by `npm run schema` (src/node/exportSchema.ts).
  * Draft-07, input side (optional fields stay optional), `additionalProperties: false` on every object.
- * Cross-field rules (unique ids, spacing, liftability, sorted wind changes, control period) are
- * enforced by the loader only.
+ * Cross-field rules (unique ids, spacing, liftability, sorted wind changes, control period, drones
+ * clear of obstacles, formation members / spacing / offsets, `spacingM` required unless the shape is
+ * `offsets`) are enforced by the loader only.
  */
 import { z } from 'zod';
 import { sceneSchema } from './schema.ts';

@@ -8,6 +8,8 @@ import type { AtmosphereInput, TurbulenceSpec, WindSpec } from '../environment/t
 import { err, ok, type Result } from '../result.ts';
 import { AIRFRAMES, DEFAULT_AIRFRAME_NAME } from '../vehicle/airframe.ts';
 import { describeValue } from './fields.ts';
+import { resolveFormation } from './formations.ts';
+import { resolveObstacle } from './obstacles.ts';
 import { mergeAirframe } from './overrides.ts';
 import type { Scene, SceneDrone, SceneMetadata, SceneProblem } from './scene.ts';
 import { SCENE_DEFAULTS, sceneSchema, type ParsedSceneFile } from './schema.ts';
@@ -113,6 +115,7 @@ function resolveScene(file: ParsedSceneFile): Result<Scene, SceneProblem[]> {
     else drones.push(drone);
   });
   if (problems.length > 0) return err(problems);
+  const dronesById = new Map(drones.map((d) => [d.id, d]));
   const sim = file.simulation ?? {};
   const kind = file.weather.kind;
   return ok({
@@ -131,6 +134,8 @@ function resolveScene(file: ParsedSceneFile): Result<Scene, SceneProblem[]> {
         (kind === 'clear' ? SCENE_DEFAULTS.clearIntensity : SCENE_DEFAULTS.weatherIntensity),
     },
     drones,
+    obstacles: (file.initial.obstacles ?? []).map(resolveObstacle),
+    formations: (file.initial.formations ?? []).map((f) => resolveFormation(f, dronesById)),
   });
 }
 

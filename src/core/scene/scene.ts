@@ -3,7 +3,9 @@
  * (x east, y north, z up). Produced by `parseScene` / `parseSceneText` in load.ts.
  */
 import type { AtmosphereInput, Weather, WindSpec } from '../environment/types.ts';
+import type { FormationSpec } from '../formation/types.ts';
 import type { Airframe } from '../vehicle/airframe.ts';
+import type { Obstacle } from '../world/types.ts';
 
 /** Metadata of the scene file itself; optional fields are absent when not given. */
 export interface SceneMetadata {
@@ -46,6 +48,17 @@ export interface Scene {
   readonly wind: WindSpec;
   readonly weather: Weather;
   readonly drones: readonly SceneDrone[];
+  /**
+   * Boxes and vertical cylinders standing on their base, world ENU, m, yaw in rad (paper §4.4); empty
+   * when the file has none. No drone starts inside or touching one.
+   */
+  readonly obstacles: readonly Obstacle[];
+  /**
+   * Formations in file order (paper §4.4, multi-aircraft formation flight); empty when the file has
+   * none. Members keep the start positions of their drone entries: the simulation assembles them into
+   * their slots when the formation first moves.
+   */
+  readonly formations: readonly FormationSpec[];
 }
 
 /** One problem of a scene file: a JSON path (`$.initial.drones[2].overrides.massKg`) and what is wrong. */

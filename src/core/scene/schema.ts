@@ -8,13 +8,20 @@
 import { z } from 'zod';
 import { AIRFRAMES, DEFAULT_AIRFRAME_NAME } from '../vehicle/airframe.ts';
 import { checkDroneList, checkWindChanges, isWholeMultiple } from './checks.ts';
-import { describeValue, list, oneOf, quantity, text } from './fields.ts';
+import { describeValue, list, oneOf, quantity, text, worldPoint } from './fields.ts';
+import { checkFormations } from './formationChecks.ts';
+import { formationsSchema } from './formations.ts';
+import { idSchema } from './ids.ts';
+import { checkDronesClearOfObstacles } from './obstacleChecks.ts';
+import { obstaclesSchema } from './obstacles.ts';
 import {
   airframeNameSchema,
   airframeOverridesSchema,
   checkMergedAirframe,
   mergeAirframe,
 } from './overrides.ts';
+
+export { RESERVED_DRONE_IDS } from './ids.ts';
 
 /** Defaults the loader applies to omitted fields. */
 export const SCENE_DEFAULTS = {
@@ -30,9 +37,6 @@ export const SCENE_DEFAULTS = {
   clearIntensity: 0,
   weatherIntensity: 0.5,
 } as const;
-
-/** Ids that address something other than one drone (`all <command>` addresses every drone). */
-export const RESERVED_DRONE_IDS: readonly string[] = ['all'];
 
 const metadataSchema = z
   .strictObject({
@@ -156,37 +160,15 @@ const environmentSchema = z
     'Environment (paper §3.4, §4.7): any of temperature, pressure, humidity, altitude, density may be omitted and is then estimated (paper Figure 9).',
   );
 
-const ID_PATTERN = /^(?!all$)[a-z][a-z0-9_-]{0,31}$/;
+const droneIdSchema = idSchema(
+  'drone id',
+  'Drone id used as the command prefix: a lowercase letter then [a-z0-9_-], ≤ 32 characters, not "all".',
+);
 
-const droneIdSchema = z
-  .string({ error: (i) => `expected a drone id string, got ${describeValue(i.input)}` })
-  .regex(ID_PATTERN, {
-    error: (i) =>
-      RESERVED_DRONE_IDS.includes(String(i.input))
-        ? `expected a drone id other than "all" (it addresses every drone), got "all"`
-        : `expected a lowercase letter then a-z, 0-9, _ or - (at most 32 characters), got ${describeValue(i.input)}`,
-  })
-  .describe(
-    'Drone id used as the command prefix: a lowercase letter then [a-z0-9_-], ≤ 32 characters, not "all".',
-  );
-
-const coordinate = (axis: string) =>
-  quantity({ unit: 'm', min: -100000, max: 100000, description: `World ENU ${axis}` });
-
-const positionSchema = z
-  .strictObject({
-    x: coordinate('x (east)'),
-    y: coordinate('y (north)'),
-    z: quantity({
-      unit: 'm',
-      min: 0,
-      max: 10000,
-      description: 'World ENU z (up) above the ground; > 0 = starts hovering',
-    }),
-  })
-  .describe(
-    'Initial position, world ENU (x east, y north, z up), m; default the origin. z > 0 starts hovering there.',
-  );
+const positionSchema = worldPoint(
+  'World ENU z (up) above the ground; > 0 = starts hovering',
+  'Initial position, world ENU (x east, y north, z up), m; default the origin. z > 0 starts hovering there.',
+);
 
 const droneSchema = z
   .strictObject({
@@ -220,17 +202,25 @@ const dronesSchema = list(droneSchema, 1, 1000, 'drones', 'The drones, 1–1000,
   { when: () => true },
 );
 
-/**
- * The parts of `initial`. A later issue adds `obstacles` and `formations` here (each a schema + its
- * cross-checks), and the resolver in load.ts; nothing else needs to change.
- */
+/** The parts of `initial` (paper §4.4): drones, obstacles, formations. */
 const initialShape = {
   drones: dronesSchema,
+  obstacles: obstaclesSchema.optional(),
+  formations: formationsSchema.optional(),
 };
 
 const initialSchema = z
   .strictObject(initialShape)
-  .describe('The initial scene (paper §4.4): the drones placed at start.');
+  .superRefine(
+    (initial, ctx) => {
+      for (const p of [...checkDronesClearOfObstacles(initial), ...checkFormations(initial)])
+        ctx.addIssue({ code: 'custom', path: [...p.path], message: p.message });
+    },
+    { when: () => true },
+  )
+  .describe(
+    'The initial scene (paper §4.4): the drones placed at start, the obstacles, and the formations the drones fly in.',
+  );
 
 const weatherSchema = z
   .strictObject({

@@ -41,6 +41,8 @@ export interface QueuedCommand {
   readonly ticket: number | undefined;
   readonly command: DroneCommand;
   readonly task: Task;
+  /** Called with the reply when it finishes or is cancelled (a formation waiting for its members). */
+  readonly onDone?: (reply: string) => void;
 }
 
 /** Where the drone may rest: the height of the surface under a point, m (ground = 0; obstacles later). */
@@ -66,6 +68,8 @@ export class Drone {
   readonly accelerationWorld = new Float64Array(3);
   /** Whether the drone touched a surface in the last physics step. */
   onSurface: boolean;
+  /** The formation this drone flies in, if any (it then takes no motion commands of its own). */
+  formationId: string | undefined = undefined;
   /** Height of the surface the drone took off from, m (`height?` is measured from it). */
   takeoffSurfaceM = 0;
   private readonly integrator = new Rk4Integrator();

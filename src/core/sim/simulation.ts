@@ -1,11 +1,12 @@
 /**
- * A simulation: the drones of a scene in one shared environment, advanced by fixed physics steps with
- * the controller every control period (paper Figure 5). Commands go in as text; replies and events come
- * out of outboxes the host drains. Pure and deterministic: the same scene, seed and timed commands give
- * the same states bit for bit.
+ * A simulation: the drones, obstacles and formations of a scene in one shared environment, advanced by
+ * fixed physics steps with the controllers every control period (paper Figure 5). Commands go in as
+ * text; replies and events come out of outboxes the host drains. Pure and deterministic: the same
+ * scene, seed and timed commands give the same states bit for bit.
  */
 import {
   isEnvironmentCommand,
+  isFormationCommand,
   type DroneCommand,
   type EnvironmentCommand,
   type ParsedCommand,
@@ -13,25 +14,19 @@ import {
 import { parseCommandLine } from '../commands/parse.ts';
 import { Environment } from '../environment/environment.ts';
 import type { Atmosphere } from '../environment/types.ts';
+import type { Scene } from '../scene/scene.ts';
 import { REFERENCE_DENSITY_KG_PER_M3 } from '../vehicle/airframe.ts';
 import type { PhysicsInput } from '../vehicle/dynamics.ts';
-import type { Scene } from '../scene/scene.ts';
 import { checkDroneCommand, projectQueue } from './checks.ts';
-import { Drone, type QueuedCommand } from './drone.ts';
+import { Contacts, DRONE_CONTACT_EVERY_STEPS } from './contacts.ts';
+import { Drone } from './drone.ts';
+import type { Formation } from './formation.ts';
+import { FormationSet, type FormationHost } from './formations.ts';
+import { ReplyBook, type Reply } from './replies.ts';
+import { runQueue, cancelQueue } from './queue.ts';
 import { createTask, type TaskContext } from './tasks.ts';
 
-/** The answer to one submitted command line. */
-export interface Reply {
-  readonly ticket: number;
-  /** Simulated time of the answer, s. */
-  readonly timeS: number;
-  /** The drone addressed, `all`, or `env` for environment commands. */
-  readonly id: string;
-  /** The line as submitted (trimmed). */
-  readonly command: string;
-  /** `ok`, a value, or `error <reason>`. */
-  readonly reply: string;
-}
+export type { Reply };
 
 export type SimEventKind = 'takeoff' | 'touchdown' | 'crash' | 'battery-empty';
 
@@ -47,15 +42,20 @@ export interface SimulationOptions {
   readonly seed?: number;
 }
 
-interface Submission {
-  readonly ticket: number;
-  readonly id: string;
-  readonly command: string;
-  readonly parts: Map<string, string | undefined>;
-}
+/** Motion commands a formation member must leave to its formation. */
+const FORMATION_OWNED = new Set<DroneCommand['kind']>([
+  'move',
+  'go',
+  'goto',
+  'rotate',
+  'curve',
+  'flip',
+  'rc',
+  'motors',
+]);
 
-/** The view of the simulation that tasks and read commands get. */
-class LiveContext implements TaskContext {
+/** The view of the simulation that tasks, read commands and formations get. */
+class Host implements TaskContext, FormationHost {
   constructor(private readonly sim: Simulation) {}
   get timeS(): number {
     return this.sim.timeS;
@@ -69,20 +69,30 @@ class LiveContext implements TaskContext {
   surfaceBelow(x: number, y: number, z: number): number {
     return this.sim.surfaceBelow(x, y, z);
   }
+  drone(id: string): Drone | undefined {
+    return this.sim.drone(id);
+  }
+  pushMember(drone: Drone, command: DroneCommand, onDone: (reply: string) => void): void {
+    drone.queue.push({ ticket: undefined, command, task: createTask(command), onDone });
+  }
+  finish(ticket: number, formationId: string, reply: string): void {
+    this.sim.replyBook.finishPart(ticket, formationId, reply);
+  }
 }
 
 export class Simulation {
   readonly scene: Scene;
   readonly environment: Environment;
   readonly drones: readonly Drone[];
+  readonly formations: FormationSet;
+  readonly contacts: Contacts;
   readonly physicsStepS: number;
   readonly controlPeriodS: number;
+  /** @internal the reply book (hosts use takeReplies / answered). */
+  readonly replyBook: ReplyBook;
   private readonly stepsPerControl: number;
   private readonly byId = new Map<string, Drone>();
   private stepIndex = 0;
-  private nextTicket = 1;
-  private readonly submissions = new Map<number, Submission>();
-  private replies: Reply[] = [];
   private events: SimEvent[] = [];
   private readonly input: PhysicsInput = {
     densityRatio: 1,
@@ -92,7 +102,7 @@ export class Simulation {
     rotorCommand: new Float64Array(4),
   };
   private readonly wind = new Float64Array(3);
-  private readonly context: TaskContext;
+  private readonly host: Host;
   private readonly surfaceQuery = (x: number, y: number, z: number): number => this.surfaceBelow(x, y, z);
 
   constructor(scene: Scene, options: SimulationOptions = {}) {
@@ -109,7 +119,12 @@ export class Simulation {
     const density = this.environment.densityKgPerM3;
     this.drones = scene.drones.map((d) => new Drone(d.id, d.airframe, d.positionWorldM, d.yawRad, density));
     for (const d of this.drones) this.byId.set(d.id, d);
-    this.context = new LiveContext(this);
+    this.contacts = new Contacts(scene.obstacles, this.drones);
+    this.formations = new FormationSet(scene.formations, this.byId);
+    this.replyBook = new ReplyBook(() => this.timeS);
+    this.host = new Host(this);
+    // A drone placed on an obstacle top rests there from the start.
+    for (const d of this.drones) if (d.onSurface) d.takeoffSurfaceM = this.surfaceBelow(d.x, d.y, d.z);
   }
 
   /** Simulated time, s. */
@@ -121,26 +136,28 @@ export class Simulation {
     return this.byId.get(id);
   }
 
-  /** True when no drone has anything running or waiting. */
+  formation(id: string): Formation | undefined {
+    return this.formations.get(id);
+  }
+
+  /** True when no drone or formation has anything running or waiting. */
   get idle(): boolean {
-    return this.drones.every((d) => d.idle);
+    return this.drones.every((d) => d.idle) && this.formations.idle;
   }
 
   /** Whether the submission of `ticket` has been answered. */
   answered(ticket: number): boolean {
-    return !this.submissions.has(ticket);
+    return this.replyBook.answered(ticket);
   }
 
-  /** Height of the surface under a point, m: the ground plane (obstacles come with scenes that have them). */
-  surfaceBelow(_x: number, _y: number, _z: number): number {
-    return 0;
+  /** Height of the highest surface under a point, m: the ground plane or an obstacle top. */
+  surfaceBelow(x: number, y: number, z: number): number {
+    return this.contacts.surfaceBelow(x, y, z);
   }
 
   /** Replies since the last call, in order. */
   takeReplies(): Reply[] {
-    const out = this.replies;
-    this.replies = [];
-    return out;
+    return this.replyBook.take();
   }
 
   /** Events since the last call, in order. */
@@ -152,38 +169,38 @@ export class Simulation {
 
   /**
    * Submits one line of the command language. Returns its ticket; the reply comes through
-   * `takeReplies` — at once for errors, environment and instant commands' validation failures, when
-   * the command has finished otherwise.
+   * `takeReplies`: at once for refused, environment and instant commands, when finished otherwise.
    */
   submit(line: string): number {
-    const ticket = this.nextTicket++;
-    const text = line.trim();
+    const ticket = this.replyBook.newTicket();
     const parsed = parseCommandLine(line);
-    if (!parsed.ok) {
-      this.replies.push({ ticket, timeS: this.timeS, id: '', command: text, reply: `error ${parsed.error}` });
-      return ticket;
-    }
-    this.dispatch(ticket, text, parsed.value);
+    if (!parsed.ok) this.replyBook.answer(ticket, '', line.trim(), `error ${parsed.error}`);
+    else this.dispatch(ticket, line.trim(), parsed.value);
     return ticket;
   }
 
   /** Submits an already parsed command (scripts parse every line before anything runs). */
   submitParsed(parsed: ParsedCommand, text: string): number {
-    const ticket = this.nextTicket++;
+    const ticket = this.replyBook.newTicket();
     this.dispatch(ticket, text, parsed);
     return ticket;
   }
 
   private dispatch(ticket: number, text: string, parsed: ParsedCommand): void {
-    const answer = (id: string, reply: string): void => {
-      this.replies.push({ ticket, timeS: this.timeS, id, command: text, reply });
-    };
+    const book = this.replyBook;
     const command = parsed.command;
-    if (isEnvironmentCommand(command)) {
-      answer('env', this.applyEnvironment(command));
+    if (isEnvironmentCommand(command))
+      return book.answer(ticket, 'env', text, this.applyEnvironment(command));
+    if (isFormationCommand(command)) {
+      book.await(ticket, command.formationId, text, [command.formationId]);
+      const problem = this.formations.submitFormationCommand(command, ticket, this.host);
+      if (problem !== undefined) book.finishPart(ticket, command.formationId, `error ${problem}`);
       return;
     }
     const target = parsed.target;
+    if (target.kind === 'id' && this.formations.get(target.id) !== undefined) {
+      return this.dispatchToFormation(ticket, text, target.id, command);
+    }
     let drones: readonly Drone[];
     let id: string;
     if (target.kind === 'all') {
@@ -191,13 +208,19 @@ export class Simulation {
       id = 'all';
     } else if (target.kind === 'id') {
       const drone = this.byId.get(target.id);
-      if (drone === undefined) return answer(target.id, `error no such drone '${target.id}'`);
+      if (drone === undefined)
+        return book.answer(ticket, target.id, text, `error no such drone '${target.id}'`);
       drones = [drone];
       id = drone.id;
     } else {
       const only = this.drones[0];
       if (this.drones.length !== 1 || only === undefined) {
-        return answer('', "error several drones: prefix the command with a drone id or 'all:'");
+        return book.answer(
+          ticket,
+          '',
+          text,
+          "error several drones: prefix the command with a drone id or 'all:'",
+        );
       }
       drones = [only];
       id = only.id;
@@ -205,20 +228,40 @@ export class Simulation {
     // All or nothing: a command for several drones is refused if any one of them refuses it.
     const problems: string[] = [];
     for (const drone of drones) {
-      const problem = checkDroneCommand(command, drone, projectQueue(drone));
+      const problem =
+        drone.formationId !== undefined && FORMATION_OWNED.has(command.kind)
+          ? `in formation ${drone.formationId}: command the formation or 'formation ${drone.formationId} leave ${drone.id}'`
+          : checkDroneCommand(command, drone, projectQueue(drone));
       if (problem !== undefined) problems.push(drones.length > 1 ? `${drone.id}: ${problem}` : problem);
     }
-    if (problems.length > 0) return answer(id, `error ${problems.join('; ')}`);
-    const submission: Submission = { ticket, id, command: text, parts: new Map() };
-    this.submissions.set(ticket, submission);
-    for (const drone of drones) submission.parts.set(drone.id, undefined);
+    if (problems.length > 0) return book.answer(ticket, id, text, `error ${problems.join('; ')}`);
+    book.await(
+      ticket,
+      id,
+      text,
+      drones.map((d) => d.id),
+    );
     for (const drone of drones) {
-      if (command.kind === 'emergency' || command.kind === 'stop')
-        this.actAtOnce(drone, command.kind, ticket);
+      if (command.kind === 'emergency' || command.kind === 'stop') this.actAtOnce(drone, command.kind);
       else drone.queue.push({ ticket, command, task: createTask(command) });
+      if (command.kind === 'emergency' || command.kind === 'stop') book.finishPart(ticket, drone.id, 'ok');
     }
     // Instant commands on idle drones answer in this same call.
-    for (const drone of drones) this.runQueue(drone);
+    for (const drone of drones) runQueue(drone, this.host, book);
+  }
+
+  private dispatchToFormation(ticket: number, text: string, id: string, command: DroneCommand): void {
+    const f = this.formations.get(id);
+    const book = this.replyBook;
+    if (f === undefined) return;
+    book.await(ticket, id, text, [id]);
+    if (command.kind === 'stop' || command.kind === 'emergency') {
+      this.formations.cancel(f, `error interrupted by ${command.kind}`, this.host);
+      for (const m of f.members) this.actAtOnce(m, command.kind);
+      return book.finishPart(ticket, id, 'ok');
+    }
+    const problem = this.formations.submitDroneCommand(f, command, ticket);
+    if (problem !== undefined) book.finishPart(ticket, id, `error ${problem}`);
   }
 
   private applyEnvironment(command: EnvironmentCommand): string {
@@ -243,8 +286,8 @@ export class Simulation {
   }
 
   /** `stop` and `emergency` act at once and clear the queue (Tello semantics). */
-  private actAtOnce(drone: Drone, kind: 'stop' | 'emergency', ticket: number): void {
-    this.cancelAll(drone, `error interrupted by ${kind}`);
+  private actAtOnce(drone: Drone, kind: 'stop' | 'emergency'): void {
+    cancelQueue(drone, `error interrupted by ${kind}`, this.replyBook);
     if (kind === 'emergency') {
       drone.motorsOff();
       if (drone.phase !== 'crashed') drone.phase = drone.onSurface ? 'grounded' : 'falling';
@@ -253,94 +296,29 @@ export class Simulation {
       drone.phase = 'flying';
       drone.holdHere();
     }
-    this.finishPart(ticket, drone.id, 'ok');
-  }
-
-  private cancelAll(drone: Drone, reply: string): void {
-    const cancelled =
-      drone.active === undefined ? drone.queue.splice(0) : [drone.active, ...drone.queue.splice(0)];
-    drone.active = undefined;
-    for (const item of cancelled)
-      if (item.ticket !== undefined) this.finishPart(item.ticket, drone.id, reply);
-  }
-
-  private finishPart(ticket: number, droneId: string, reply: string): void {
-    const submission = this.submissions.get(ticket);
-    if (submission === undefined) return;
-    submission.parts.set(droneId, reply);
-    const parts = [...submission.parts.entries()];
-    if (parts.some(([, r]) => r === undefined)) return;
-    this.submissions.delete(ticket);
-    let combined: string;
-    if (parts.length === 1) combined = parts[0]?.[1] ?? 'ok';
-    else if (parts.every(([, r]) => r === 'ok')) combined = 'ok';
-    else {
-      const anyError = parts.some(([, r]) => r?.startsWith('error') === true);
-      const list = parts
-        .map(([id, r]) => `${id}: ${anyError ? (r ?? '').replace(/^error /, '') : r}`)
-        .join('; ');
-      combined = anyError ? `error ${list}` : list;
-    }
-    this.replies.push({
-      ticket,
-      timeS: this.timeS,
-      id: submission.id,
-      command: submission.command,
-      reply: combined,
-    });
-  }
-
-  /** Starts queued commands until one keeps running (instant ones finish in the same tick). */
-  private runQueue(drone: Drone): void {
-    for (;;) {
-      if (drone.active === undefined) {
-        const next = drone.queue.shift();
-        if (next === undefined) return;
-        drone.active = next;
-        const reply = this.checkedStart(drone, next);
-        if (reply === undefined) return;
-        this.complete(drone, reply);
-      } else {
-        const reply = drone.active.task.update(drone, this.context);
-        if (reply === undefined) return;
-        this.complete(drone, reply);
-      }
-    }
-  }
-
-  private checkedStart(drone: Drone, item: QueuedCommand): string | undefined {
-    // The state may have changed since the command was queued (a crash, an emergency landing).
-    const problem = checkDroneCommand(item.command, drone, {
-      airborne: drone.phase === 'flying' || drone.phase === 'openLoop',
-    });
-    if (problem !== undefined && item.command.kind !== 'read') return `error ${problem}`;
-    return item.task.start(drone, this.context);
-  }
-
-  private complete(drone: Drone, reply: string): void {
-    const item = drone.active;
-    drone.active = undefined;
-    if (item?.ticket !== undefined) this.finishPart(item.ticket, drone.id, reply);
   }
 
   private emit(kind: SimEventKind, drone: Drone, detail: string): void {
     this.events.push({ timeS: this.timeS, kind, droneId: drone.id, detail });
   }
 
-  /** One physics step (and, every control period, the controllers and the command queues). */
+  /** One physics step (and, every control period, the formations, the queues and the controllers). */
   step(): void {
     const env = this.environment;
     const densityRatio = env.densityKgPerM3 / REFERENCE_DENSITY_KG_PER_M3;
     if (this.stepIndex % this.stepsPerControl === 0) {
+      this.formations.update(this.host);
       for (const drone of this.drones) {
-        this.runQueue(drone);
+        runQueue(drone, this.host, this.replyBook);
         drone.control(densityRatio);
       }
     }
     const dt = this.physicsStepS;
     const input = this.input;
     input.densityRatio = densityRatio;
-    for (const drone of this.drones) {
+    for (let i = 0; i < this.drones.length; i++) {
+      const drone = this.drones[i];
+      if (drone === undefined) continue;
       // The state starts with the position (PX = 0), so it is the position argument: no view allocated.
       env.wind.velocityWorld(this.wind, drone.state);
       input.windX = this.wind[0] ?? 0;
@@ -351,14 +329,18 @@ export class Simulation {
       const contact = drone.integrate(input, dt, this.surfaceQuery);
       if (wasOnSurface && !drone.onSurface)
         this.emit('takeoff', drone, `left the surface at z=${drone.z.toFixed(2)} m`);
-      if (contact === 'crash') this.crash(drone, 'hit the surface too fast');
+      if (contact === 'crash') this.crash(drone, 'hit a surface too fast');
       else if (contact === 'touchdown') {
         this.emit('touchdown', drone, `at z=${drone.z.toFixed(2)} m`);
         if (drone.phase === 'falling') drone.phase = 'grounded';
       }
+      if (drone.phase !== 'crashed' && !drone.onSurface) {
+        const obstacle = this.contacts.obstacleTouched(drone, i);
+        if (obstacle !== undefined) this.crash(drone, `hit obstacle '${obstacle.name ?? obstacle.kind}'`);
+      }
       if (drone.battery.empty && drone.phase === 'flying' && drone.active?.command.kind !== 'land') {
         this.emit('battery-empty', drone, 'landing by itself');
-        this.cancelAll(drone, 'error battery empty');
+        cancelQueue(drone, 'error battery empty', this.replyBook);
         drone.queue.push({
           ticket: undefined,
           command: { kind: 'land' },
@@ -366,14 +348,28 @@ export class Simulation {
         });
       }
     }
+    if (this.drones.length > 1 && this.stepIndex % DRONE_CONTACT_EVERY_STEPS === 0) this.droneContacts();
     this.stepIndex++;
     env.advance(this.timeS, dt);
+  }
+
+  private droneContacts(): void {
+    const count = this.contacts.dronePairs();
+    const pairs = this.contacts.pairs;
+    for (let k = 0; k < count; k++) {
+      const a = this.drones[pairs[2 * k] ?? -1];
+      const b = this.drones[pairs[2 * k + 1] ?? -1];
+      if (a === undefined || b === undefined) continue;
+      if (a.phase !== 'crashed') this.crash(a, `hit drone '${b.id}'`);
+      if (b.phase !== 'crashed') this.crash(b, `hit drone '${a.id}'`);
+    }
   }
 
   private crash(drone: Drone, detail: string): void {
     drone.phase = 'crashed';
     drone.motorsOff();
-    this.cancelAll(drone, 'error crashed');
+    cancelQueue(drone, 'error crashed', this.replyBook);
+    this.formations.memberCrashed(drone);
     this.emit('crash', drone, detail);
   }
 
@@ -383,5 +379,3 @@ export class Simulation {
     for (let i = 0; i < steps; i++) this.step();
   }
 }
-
-export type { DroneCommand };

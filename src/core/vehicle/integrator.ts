@@ -29,7 +29,8 @@ export class Rk4Integrator {
     derivative(stage, input, model, k4);
     const sixth = dtS / 6;
     for (let i = 0; i < STATE_SIZE; i++) {
-      const next = (state[i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
+      const next =
+        (state[i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
       // Flush what decays towards zero (a still drone's rates) before it becomes subnormal: subnormal
       // arithmetic is many times slower on common CPUs.
       state[i] = next > TINY || next < -TINY ? next : 0;

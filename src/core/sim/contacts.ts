@@ -1,0 +1,82 @@
+/**
+ * What drones can touch: the ground plane, the scene's obstacles, each other. Surfaces hold drones up
+ * (resting on a top, landing, `tof?`); touching an obstacle other than by resting on its top, or
+ * another drone, is a crash. Broad phases keep it cheap with many drones: a static grid over the
+ * obstacles (queried every physics step) and a hash grid over the drones (every few steps, see
+ * `DRONE_CONTACT_EVERY_STEPS`).
+ */
+import { collisionRadiusM } from '../vehicle/airframe.ts';
+import { PX, PY, PZ, ROTOR0 } from '../vehicle/state.ts';
+import { DroneGrid } from '../world/droneGrid.ts';
+import { ObstacleIndex } from '../world/obstacleIndex.ts';
+import type { Obstacle } from '../world/types.ts';
+import type { Drone } from './drone.ts';
+
+/**
+ * Drone–drone contacts are checked every this many physics steps (4 ms at 1 ms): closing at 20 m/s two
+ * drones move 8 cm in that time, well inside the 0.7 m their spheres span, so no contact is missed,
+ * and the grid's rebuild costs a quarter of what it would every step.
+ */
+export const DRONE_CONTACT_EVERY_STEPS = 4;
+
+/** Height of the ground plane, m. */
+export const GROUND_Z_M = 0;
+
+export class Contacts {
+  readonly obstacles: readonly Obstacle[];
+  private readonly index: ObstacleIndex;
+  private readonly grid: DroneGrid;
+  private readonly positions: Float64Array;
+  private readonly radii: Float64Array;
+  private readonly skip: Uint8Array;
+  /** Contact pairs of the last `dronePairs` call, flattened (i, j, i, j, …). */
+  readonly pairs: Int32Array;
+
+  constructor(
+    obstacles: readonly Obstacle[],
+    private readonly drones: readonly Drone[],
+  ) {
+    this.obstacles = obstacles;
+    const maxRadius = Math.max(0.01, ...drones.map((d) => collisionRadiusM(d.airframe)));
+    this.index = new ObstacleIndex(obstacles, maxRadius);
+    const n = Math.max(1, drones.length);
+    this.grid = new DroneGrid(n, 2 * maxRadius);
+    this.positions = new Float64Array(3 * n);
+    this.radii = new Float64Array(n);
+    this.skip = new Uint8Array(n);
+    this.pairs = new Int32Array(2 * n);
+    drones.forEach((d, i) => (this.radii[i] = collisionRadiusM(d.airframe)));
+  }
+
+  /** Height of the highest support under a point at or just below it, m (ground or an obstacle top). */
+  surfaceBelow(x: number, y: number, z: number): number {
+    return this.index.surfaceBelowM(x, y, z, GROUND_Z_M);
+  }
+
+  /** The obstacle a drone touches other than by resting on its top, or undefined. */
+  obstacleTouched(drone: Drone, radiusIndex: number): Obstacle | undefined {
+    if (this.obstacles.length === 0) return undefined;
+    const s = drone.state;
+    const hit = this.index.firstContact(s[PX] ?? 0, s[PY] ?? 0, s[PZ] ?? 0, this.radii[radiusIndex] ?? 0);
+    return hit < 0 ? undefined : this.obstacles[hit];
+  }
+
+  /**
+   * Finds the pairs of drones in contact, as indices into the drone list, into `pairs`; returns how
+   * many. Drones at rest with their motors off touch nothing (they were placed apart).
+   */
+  dronePairs(): number {
+    const drones = this.drones;
+    for (let i = 0; i < drones.length; i++) {
+      const d = drones[i];
+      if (d === undefined) continue;
+      const s = d.state;
+      this.positions[3 * i] = s[PX] ?? 0;
+      this.positions[3 * i + 1] = s[PY] ?? 0;
+      this.positions[3 * i + 2] = s[PZ] ?? 0;
+      const resting = d.onSurface && (s[ROTOR0] ?? 0) === 0 && d.rotorCommand[0] === 0;
+      this.skip[i] = resting ? 1 : 0;
+    }
+    return this.grid.findContacts(this.positions, 3, drones.length, this.radii, this.skip, this.pairs);
+  }
+}

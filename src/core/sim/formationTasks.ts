@@ -1,0 +1,195 @@
+/**
+ * What each command does to a formation: moves of the reference (`f1: forward 200`, `goto`, `cw 90`, …),
+ * takeoff and landing of every member, reads answered by every member, and reshaping, joining and
+ * leaving (`formation f1 line 2`, `formation f1 join d6`, `formation f1 leave d3`).
+ */
+import type { DroneCommand } from '../commands/command.ts';
+import type { FormationShape } from '../formation/types.ts';
+import { RAD_PER_DEG } from '../math/angles.ts';
+import type { Drone } from './drone.ts';
+import { combineReplies } from './replies.ts';
+import {
+  type Formation,
+  type FormationPose,
+  type FormationTask,
+  motionJob,
+  offsetsFor,
+  referenceMotion,
+  reshapeMotion,
+} from './formation.ts';
+
+const MOVE_AXES = {
+  forward: [1, 0, 0],
+  back: [-1, 0, 0],
+  left: [0, 1, 0],
+  right: [0, -1, 0],
+  up: [0, 0, 1],
+  down: [0, 0, -1],
+} as const;
+
+/** Sends `command` to the chosen members and answers when all have. */
+function broadcast(
+  command: DroneCommand,
+  choose: (f: Formation) => Drone[],
+  then?: FormationTask,
+): FormationTask {
+  const replies: [string, string][] = [];
+  let expected = 0;
+  let delegated = false;
+  return {
+    start(f, ctx) {
+      const targets = choose(f);
+      if (targets.length === 0)
+        return command.kind === 'takeoff' ? 'error already flying' : 'error not flying';
+      expected = targets.length;
+      for (const drone of targets) ctx.pushMember(drone, command, (reply) => replies.push([drone.id, reply]));
+      return undefined;
+    },
+    update(f, ctx) {
+      if (delegated && then !== undefined) return then.update(f, ctx);
+      if (replies.length < expected) return undefined;
+      const combined = combineReplies(replies);
+      if (then === undefined || combined.startsWith('error')) return combined;
+      delegated = true;
+      return then.start(f, ctx);
+    },
+  };
+}
+
+/** Moves the reference to a goal computed when the move starts (after any assembly). */
+function referenceMove(goal: (f: Formation) => FormationPose): FormationTask {
+  let target: FormationPose | undefined;
+  return motionJob(
+    (f, timeS) => {
+      target = goal(f);
+      return referenceMotion(f, target, timeS);
+    },
+    (f) => {
+      if (target !== undefined) Object.assign(f.reference, target);
+    },
+  );
+}
+
+/** A pose offset in the formation's own frame (x forward, y left, z up), m, and a turn, rad. */
+function relativePose(xM: number, yM: number, zM: number, turnRad = 0): (f: Formation) => FormationPose {
+  return (f) => {
+    const r = f.reference;
+    const c = Math.cos(r.headingRad);
+    const s = Math.sin(r.headingRad);
+    return {
+      x: r.x + c * xM - s * yM,
+      y: r.y + s * xM + c * yM,
+      z: r.z + zM,
+      headingRad: r.headingRad + turnRad,
+    };
+  };
+}
+
+/** After a takeoff: the reference rises to the members' height and they fly into their slots. */
+function assembleAtHeight(): FormationTask {
+  const inner = motionJob(undefined);
+  return {
+    start(f, ctx) {
+      const flying = f.flyingMembers;
+      f.reference.z = flying.reduce((sum, d) => sum + d.z, 0) / Math.max(1, flying.length);
+      f.assembled = false;
+      return inner.start(f, ctx);
+    },
+    update: (f, ctx) => inner.update(f, ctx),
+  };
+}
+
+/** Reshape to a shape/spacing (members unchanged). */
+export function reshapeTask(shape: FormationShape, spacingM: number): FormationTask {
+  return motionJob((f, timeS) => {
+    const offsets = offsetsFor(shape, spacingM, f.flyingMembers.length);
+    if (typeof offsets === 'string') return offsets;
+    f.shape = shape;
+    f.spacingM = spacingM;
+    return reshapeMotion(f, offsets, timeS);
+  });
+}
+
+/** New members join; everybody takes a slot of the current shape for the larger count. */
+export function joinTask(drones: readonly Drone[]): FormationTask {
+  return motionJob((f, timeS) => {
+    for (const d of drones) {
+      if (d.formationId !== undefined) return `${d.id} is already in formation ${d.formationId}`;
+      if (d.phase !== 'flying') return `${d.id} is not flying`;
+    }
+    for (const d of drones) {
+      d.formationId = f.id;
+      f.members.push(d);
+      f.offsets.push([0, 0, 0]);
+    }
+    const offsets = offsetsFor(f.shape, f.spacingM, f.flyingMembers.length);
+    if (typeof offsets === 'string') return offsets;
+    return reshapeMotion(f, offsets, timeS);
+  });
+}
+
+/** A member leaves (and holds where it is); the others close up into the shape for one fewer. */
+export function leaveTask(drone: Drone): FormationTask {
+  return motionJob((f, timeS) => {
+    f.remove(drone);
+    drone.holdHere();
+    if (f.flyingMembers.length === 0) return 'no member left';
+    const offsets = offsetsFor(f.shape, f.spacingM, f.flyingMembers.length);
+    if (typeof offsets === 'string') return offsets;
+    return reshapeMotion(f, offsets, timeS);
+  });
+}
+
+/** The formation task of a drone command addressed to a formation, or an error reason. */
+export function formationTaskFor(command: DroneCommand): FormationTask | string {
+  switch (command.kind) {
+    case 'takeoff':
+      return broadcast(command, (f) => f.members.filter((m) => m.phase === 'grounded'), assembleAtHeight());
+    case 'land':
+      return broadcast(command, (f) => f.flyingMembers, {
+        start(f) {
+          f.assembled = false;
+          f.reference.z = 0;
+          return 'ok';
+        },
+        update: () => 'ok',
+      });
+    case 'read':
+    case 'command':
+    case 'keepalive':
+      return broadcast(command, (f) => f.members);
+    case 'move': {
+      const [ax, ay, az] = MOVE_AXES[command.direction];
+      const d = command.distanceCm / 100;
+      return referenceMove(relativePose(ax * d, ay * d, az * d));
+    }
+    case 'go':
+      return referenceMove(relativePose(command.xCm / 100, command.yCm / 100, command.zCm / 100));
+    case 'goto':
+      return referenceMove((f) => ({
+        x: command.xCm / 100,
+        y: command.yCm / 100,
+        z: command.zCm / 100,
+        headingRad: f.reference.headingRad,
+      }));
+    case 'rotate':
+      return referenceMove(
+        relativePose(0, 0, 0, (command.clockwise ? -1 : 1) * command.angleDeg * RAD_PER_DEG),
+      );
+    case 'speed':
+      return {
+        start(f) {
+          f.speedMps = command.speedCmPerS / 100;
+          return 'ok';
+        },
+        update: () => 'ok',
+      };
+    case 'curve':
+    case 'flip':
+    case 'rc':
+    case 'motors':
+    case 'emergency':
+    case 'stop':
+      return `'${command.kind}' is not a formation command`;
+  }
+}

@@ -1,0 +1,229 @@
+/**
+ * Broad phase for drone–drone contacts: a uniform 3-D grid hashed into a fixed table, with one linked
+ * list per bucket (`head` per bucket, `next` per drone, preallocated `Int32Array`s). Each call rebuilds
+ * it in O(n) and tests each drone against the drones of its 27 neighbouring cells. No allocation per
+ * call. Pairs come out in the order a brute-force double loop would give them (i ascending, then j
+ * ascending), so results are deterministic and truncation keeps the same prefix.
+ */
+
+const HASH_X = 73856093;
+const HASH_Y = 19349663;
+const HASH_Z = 83492791;
+const MAX_BUCKETS = 1 << 20;
+
+/** Contact pairs among many drones (world ENU, m). Reusable: one instance per simulation. */
+export class DroneGrid {
+  /** Largest number of drones per call. */
+  readonly capacity: number;
+  /** Grid cell edge, m. Keep it ≥ 2 × the largest radius; larger radii are still handled (more cells). */
+  readonly cellSizeM: number;
+  readonly #mask: number;
+  /** First drone of each bucket, −1 when empty. */
+  readonly #head: Int32Array;
+  /** Next drone in the same bucket, −1 at the end. */
+  readonly #next: Int32Array;
+  /** Integer cell coordinates per drone (stride 3), as doubles so huge coordinates compare exactly. */
+  readonly #cell: Float64Array;
+  /** Partners j > i of the current drone i, before sorting. */
+  readonly #scratch: Int32Array;
+
+  /**
+   * @param capacity the largest `count` that `findContacts` will be given (≥ 0).
+   * @param cellSizeM grid cell edge, m (> 0), ideally ≥ 2 × the largest drone radius.
+   */
+  constructor(capacity: number, cellSizeM: number) {
+    if (!(capacity >= 0) || !Number.isInteger(capacity)) throw new RangeError('DroneGrid: bad capacity');
+    if (!(cellSizeM > 0) || !Number.isFinite(cellSizeM)) throw new RangeError('DroneGrid: bad cell size');
+    this.capacity = capacity;
+    this.cellSizeM = cellSizeM;
+    // ~8 buckets per drone keeps chains short (most neighbour probes hit an empty bucket).
+    let size = 64;
+    while (size < 8 * capacity && size < MAX_BUCKETS) size *= 2;
+    this.#mask = size - 1;
+    this.#head = new Int32Array(size);
+    this.#next = new Int32Array(Math.max(1, capacity));
+    this.#cell = new Float64Array(Math.max(1, capacity) * 3);
+    this.#scratch = new Int32Array(Math.max(1, capacity));
+  }
+
+  #hash(cx: number, cy: number, cz: number): number {
+    return (Math.imul(cx, HASH_X) ^ Math.imul(cy, HASH_Y) ^ Math.imul(cz, HASH_Z)) & this.#mask;
+  }
+
+  /**
+   * Writes into `outPairs` the pairs (i, j), i < j, of non-skipped drones whose centres are closer than
+   * the sum of their radii (`dx² + dy² + dz² < (rᵢ + rⱼ)²` with `rᵢ + rⱼ > 0`), as `outPairs[2k] = i,
+   * outPairs[2k + 1] = j`, ordered by i then j. Returns the number of pairs written, at most
+   * `floor(outPairs.length / 2)` (the first ones in that order). Drones with a non-finite coordinate
+   * touch nothing.
+   * @param positions drone centres, world ENU m: drone i at `positions[i·stride + 0..2]` = x, y, z.
+   * @param stride numbers per drone in `positions` (≥ 3).
+   * @param count number of drones (≤ capacity).
+   * @param radii contact radius per drone, m.
+   * @param skip 1 = ignore this drone (e.g. resting or crashed); missing entries count as 0.
+   */
+  findContacts(
+    positions: Float64Array,
+    stride: number,
+    count: number,
+    radii: Float64Array,
+    skip: Uint8Array,
+    outPairs: Int32Array,
+  ): number {
+    if (count > this.capacity) throw new RangeError('DroneGrid: count exceeds capacity');
+    const cs = this.cellSizeM;
+    const head = this.#head;
+    const next = this.#next;
+    const cell = this.#cell;
+    head.fill(-1);
+    let maxR = 0;
+    for (let i = count - 1; i >= 0; i--) {
+      next[i] = -1;
+      if ((skip[i] ?? 0) === 1) continue;
+      const p = i * stride;
+      const x = positions[p] ?? NaN;
+      const y = positions[p + 1] ?? NaN;
+      const z = positions[p + 2] ?? NaN;
+      if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) continue;
+      const r = radii[i] ?? 0;
+      if (r > maxR) maxR = r;
+      const cx = Math.floor(x / cs);
+      const cy = Math.floor(y / cs);
+      const cz = Math.floor(z / cs);
+      cell[i * 3] = cx;
+      cell[i * 3 + 1] = cy;
+      cell[i * 3 + 2] = cz;
+      // Inserting from the end keeps each list in ascending drone order.
+      const b = this.#hash(cx, cy, cz);
+      next[i] = head[b] ?? -1;
+      head[b] = i;
+    }
+    // Contacts need distance < rᵢ + rⱼ ≤ 2·maxR: cells within `reach` on each axis cover that.
+    // Past a few thousand cells per drone a plain scan of the later drones is cheaper (and bounded).
+    const reach = Math.max(1, Math.ceil((2 * maxR) / cs));
+    const scan = !((2 * reach + 1) ** 3 <= Math.max(27, count));
+    const capPairs = Math.floor(outPairs.length / 2);
+    let written = 0;
+    for (let i = 0; i < count && written < capPairs; i++) {
+      if ((skip[i] ?? 0) === 1) continue;
+      const p = i * stride;
+      const xi = positions[p] ?? NaN;
+      const yi = positions[p + 1] ?? NaN;
+      const zi = positions[p + 2] ?? NaN;
+      if (!Number.isFinite(xi) || !Number.isFinite(yi) || !Number.isFinite(zi)) continue;
+      const ri = radii[i] ?? 0;
+      const found = scan
+        ? this.#scanPartners(i, count, xi, yi, zi, ri, positions, stride, radii, skip)
+        : this.#partners(i, xi, yi, zi, ri, reach, positions, stride, radii);
+      if (found === 0) continue;
+      sortAscending(this.#scratch, found);
+      for (let k = 0; k < found && written < capPairs; k++) {
+        outPairs[2 * written] = i;
+        outPairs[2 * written + 1] = this.#scratch[k] ?? 0;
+        written++;
+      }
+    }
+    return written;
+  }
+
+  /** Collects into `#scratch` the drones j > i in contact with drone i; returns how many. */
+  #partners(
+    i: number,
+    xi: number,
+    yi: number,
+    zi: number,
+    ri: number,
+    reach: number,
+    positions: Float64Array,
+    stride: number,
+    radii: Float64Array,
+  ): number {
+    const cell = this.#cell;
+    const head = this.#head;
+    const next = this.#next;
+    const scratch = this.#scratch;
+    const mask = this.#mask;
+    const cx = cell[i * 3] ?? 0;
+    const cy = cell[i * 3 + 1] ?? 0;
+    const cz = cell[i * 3 + 2] ?? 0;
+    let found = 0;
+    // Skipping an offset whose cell equals the previous one (lost integer steps at huge coordinates)
+    // keeps every neighbour cell visited once, so no pair is found twice. The hash is built per axis.
+    for (let dx = -reach; dx <= reach; dx++) {
+      const nx = cx + dx;
+      if (dx > -reach && nx === cx + dx - 1) continue;
+      const hx = Math.imul(nx, HASH_X);
+      for (let dy = -reach; dy <= reach; dy++) {
+        const ny = cy + dy;
+        if (dy > -reach && ny === cy + dy - 1) continue;
+        const hxy = hx ^ Math.imul(ny, HASH_Y);
+        for (let dz = -reach; dz <= reach; dz++) {
+          const nz = cz + dz;
+          if (dz > -reach && nz === cz + dz - 1) continue;
+          let j = head[(hxy ^ Math.imul(nz, HASH_Z)) & mask] ?? -1;
+          for (; j !== -1; j = next[j] ?? -1) {
+            if (j <= i) continue;
+            // A bucket may mix cells (hash collisions): take j only from the cell being visited.
+            if (cell[j * 3] !== nx || cell[j * 3 + 1] !== ny || cell[j * 3 + 2] !== nz) continue;
+            if (touching(positions, j * stride, xi, yi, zi, ri + (radii[j] ?? 0))) scratch[found++] = j;
+          }
+        }
+      }
+    }
+    return found;
+  }
+
+  /** Slow path for huge radii: every later, non-skipped, finite drone j (already ascending). */
+  #scanPartners(
+    i: number,
+    count: number,
+    xi: number,
+    yi: number,
+    zi: number,
+    ri: number,
+    positions: Float64Array,
+    stride: number,
+    radii: Float64Array,
+    skip: Uint8Array,
+  ): number {
+    let found = 0;
+    for (let j = i + 1; j < count; j++) {
+      if ((skip[j] ?? 0) === 1) continue;
+      const q = j * stride;
+      const finite =
+        Number.isFinite(positions[q] ?? NaN) &&
+        Number.isFinite(positions[q + 1] ?? NaN) &&
+        Number.isFinite(positions[q + 2] ?? NaN);
+      if (finite && touching(positions, q, xi, yi, zi, ri + (radii[j] ?? 0))) this.#scratch[found++] = j;
+    }
+    return found;
+  }
+}
+
+/** The contact test: squared centre distance below the squared (positive) radius sum. */
+function touching(
+  positions: Float64Array,
+  q: number,
+  xi: number,
+  yi: number,
+  zi: number,
+  rs: number,
+): boolean {
+  const ex = (positions[q] ?? 0) - xi;
+  const ey = (positions[q + 1] ?? 0) - yi;
+  const ez = (positions[q + 2] ?? 0) - zi;
+  return rs > 0 && ex * ex + ey * ey + ez * ez < rs * rs;
+}
+
+/** Insertion sort of `a[0 .. n)`: the partner lists are short. */
+function sortAscending(a: Int32Array, n: number): void {
+  for (let k = 1; k < n; k++) {
+    const v = a[k] ?? 0;
+    let m = k - 1;
+    while (m >= 0 && (a[m] ?? 0) > v) {
+      a[m + 1] = a[m] ?? 0;
+      m--;
+    }
+    a[m + 1] = v;
+  }
+}
