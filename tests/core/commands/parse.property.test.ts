@@ -4,6 +4,7 @@ import type {
   Command,
   DroneCommand,
   EnvironmentCommand,
+  FormationCommand,
   Target,
 } from '../../../src/core/commands/command.ts';
 import { formatCommand, formatNumber, formatParsedCommand } from '../../../src/core/commands/format.ts';
@@ -18,6 +19,7 @@ import {
   WEATHER_KINDS,
   curveRadiusCm,
 } from '../../../src/core/commands/parseTable.ts';
+import { FORMATION_COMMAND_SHAPES } from '../../../src/core/commands/parseFormation.ts';
 import { parseScript } from '../../../src/core/commands/script.ts';
 
 const RUNS = { numRuns: 2000 };
@@ -134,6 +136,29 @@ const environmentCommand: fc.Arbitrary<EnvironmentCommand> = fc.oneof(
 );
 
 const droneId = fc.stringMatching(/^[a-z][a-z0-9_-]{0,31}$/).filter((id) => id !== 'all');
+
+const formationCommand: fc.Arbitrary<FormationCommand> = fc.oneof(
+  fc.record({
+    kind: fc.constant('formationShape' as const),
+    formationId: droneId,
+    shape: fc.constantFrom(...FORMATION_COMMAND_SHAPES),
+    spacingM: optional(dec({ min: 0.001, max: LIMITS.formationSpacingMaxM })),
+  }),
+  fc.record({
+    kind: fc.constant('formationJoin' as const),
+    formationId: droneId,
+    // Short ids so that 50 of them fit in one line.
+    droneIds: fc.uniqueArray(
+      fc.stringMatching(/^[a-z][a-z0-9_-]{0,2}$/).filter((id) => id !== 'all'),
+      {
+        minLength: 1,
+        maxLength: LIMITS.formationJoinMaxIds,
+      },
+    ),
+  }),
+  fc.record({ kind: fc.constant('formationLeave' as const), formationId: droneId, droneId }),
+);
+
 const target: fc.Arbitrary<Target> = fc.oneof(
   fc.constant({ kind: 'default' as const }),
   fc.constant({ kind: 'all' as const }),
@@ -143,6 +168,9 @@ const target: fc.Arbitrary<Target> = fc.oneof(
 const parsedCommand: fc.Arbitrary<{ target: Target; command: Command }> = fc.oneof(
   fc.record({ target, command: droneCommand }),
   fc.record({ target: fc.constant({ kind: 'default' as const }), command: environmentCommand }),
+  fc
+    .record({ target: fc.constant({ kind: 'default' as const }), command: formationCommand })
+    .filter((p) => formatCommand(p.command).length <= LIMITS.maxLineLength),
 );
 
 // ---- mutations of valid text -------------------------------------------------------------------

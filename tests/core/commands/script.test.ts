@@ -184,3 +184,50 @@ describe('checkScriptTargets', () => {
     ]);
   });
 });
+
+describe('checkScriptTargets with formations', () => {
+  const script = lines(
+    [
+      'formation f1 v 2', // 1
+      'f1: takeoff', // 2
+      'f1: forward 200', // 3
+      'formation f9 line', // 4
+      'formation f1 join delta zulu', // 5
+      'formation f9 leave yankee', // 6
+      'f9: land', // 7
+      'alpha: land', // 8
+      'formation F1 leave ALPHA', // 9
+    ].join('\n'),
+  );
+
+  it('accepts a prefix naming a formation and reports unknown ids in formation commands', () => {
+    expect(checkScriptTargets(script, ['alpha', 'bravo', 'delta'], ['f1'])).toEqual([
+      { lineNumber: 4, message: "no such formation 'f9'" },
+      { lineNumber: 5, message: "no such drone 'zulu'" },
+      { lineNumber: 6, message: "no such formation 'f9'" },
+      { lineNumber: 6, message: "no such drone 'yankee'" },
+      { lineNumber: 7, message: "no such drone or formation 'f9'" },
+    ]);
+  });
+
+  it('without formation ids (the old signature) every formation is unknown', () => {
+    expect(checkScriptTargets(script, ['alpha', 'bravo', 'delta'])).toEqual([
+      { lineNumber: 1, message: "no such formation 'f1'" },
+      { lineNumber: 2, message: "no such drone 'f1'" },
+      { lineNumber: 3, message: "no such drone 'f1'" },
+      { lineNumber: 4, message: "no such formation 'f9'" },
+      { lineNumber: 5, message: "no such formation 'f1'" },
+      { lineNumber: 5, message: "no such drone 'zulu'" },
+      { lineNumber: 6, message: "no such formation 'f9'" },
+      { lineNumber: 6, message: "no such drone 'yankee'" },
+      { lineNumber: 7, message: "no such drone 'f9'" },
+      { lineNumber: 9, message: "no such formation 'f1'" },
+    ]);
+  });
+
+  it('compares formation ids case-insensitively; formation commands never need a drone prefix', () => {
+    expect(
+      checkScriptTargets(lines('formation f1 v\nformation f1 leave alpha'), ['Alpha', 'bravo'], ['F1']),
+    ).toEqual([]);
+  });
+});

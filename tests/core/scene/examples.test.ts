@@ -12,10 +12,21 @@ describe('example scenes (scenes/*.json)', () => {
 
   it('includes the documented examples', () => {
     const names = files.map(([f]) => f);
-    for (const f of ['default.json', 'wind-gust.json', 'side-wind.json', 'west-wind.json', 'thin-air.json']) {
+    const documented = [
+      'default.json',
+      'wind-gust.json',
+      'side-wind.json',
+      'west-wind.json',
+      'thin-air.json',
+      'obstacles.json',
+      'formation.json',
+      'formation-seven.json',
+      'formation-wind.json',
+    ];
+    for (const f of documented) {
       expect(names).toContain(f);
     }
-    expect(names.length).toBeGreaterThanOrEqual(10);
+    expect(names.length).toBeGreaterThanOrEqual(14);
   });
 
   it.each(files)('%s loads without problems and names the schema', (_file, text) => {
@@ -40,7 +51,7 @@ describe('example scenes (scenes/*.json)', () => {
     expect(d?.airframe.maxHorizontalSpeedMps).toBe(12.3);
     expect(d?.positionWorldM).toEqual([0, 0, 0]);
     expect(d?.yawRad).toBe(0);
-    expect(s.atmosphere).toEqual({ temperatureC: 25, pressureKPa: 101.325 });
+    expect(s.atmosphere).toEqual({ temperatureC: 25, pressureKPa: 101.325, humidityPercent: 0 });
     expect(s.weather).toEqual({ kind: 'clear', intensity: 0 });
     expect(s.wind).toEqual({ speedMps: 0, fromDeg: 0, changes: [], turbulence: undefined });
     expect(s.simulation).toEqual({ physicsStepS: 0.001, controlPeriodS: 0.02, seed: 1 });
@@ -77,6 +88,58 @@ describe('example scenes (scenes/*.json)', () => {
     expect(plus?.cogOffsetM).toEqual([0.01, 0.005, 0]);
     expect(plus?.name).toBe(APC_450_AIRFRAME.name);
     expect(plus?.massKg).toBe(APC_450_AIRFRAME.massKg);
+  });
+});
+
+describe('obstacle and formation examples (paper §4.4)', () => {
+  it('obstacles.json: one drone, named and coloured boxes (one yawed, one low pad) and a cylinder', () => {
+    const s = load('obstacles.json');
+    expect(s.drones.map((d) => d.id)).toEqual(['alpha']);
+    expect(s.obstacles.length).toBeGreaterThanOrEqual(4);
+    for (const o of s.obstacles) {
+      expect(o.name).toMatch(/^[a-z ]+$/);
+      expect(o.colour).toMatch(/^#[0-9a-f]{6}$/);
+    }
+    const boxes = s.obstacles.flatMap((o) => (o.kind === 'box' ? [o] : []));
+    expect(boxes.some((b) => b.yawRad !== 0)).toBe(true);
+    expect(s.obstacles.some((o) => o.kind === 'cylinder')).toBe(true);
+    const pad = boxes.find((b) => b.name === 'landing pad');
+    expect(pad?.sizeM[2]).toBeLessThanOrEqual(0.5);
+    expect(s.formations).toEqual([]);
+  });
+
+  it('formation.json: five Table 2 drones on the ground 2.5 m apart in a row, V "f1" at 2 m', () => {
+    const s = load('formation.json');
+    expect(s.drones).toHaveLength(5);
+    for (const d of s.drones) expect(d.airframe).toEqual(APC_450_AIRFRAME);
+    const ys = s.drones.map((d) => d.positionWorldM[1]);
+    expect(s.drones.every((d) => d.positionWorldM[0] === 0 && d.positionWorldM[2] === 0)).toBe(true);
+    expect(ys.slice(1).map((y, i) => Math.abs(y - (ys[i] ?? 0)))).toEqual([2.5, 2.5, 2.5, 2.5]);
+    expect(s.formations).toEqual([
+      {
+        id: 'f1',
+        members: s.drones.map((d) => d.id),
+        shape: 'v',
+        spacingM: 2,
+        offsetsM: undefined,
+        referenceM: [0, 0, 0],
+        headingRad: 0,
+      },
+    ]);
+  });
+
+  it('formation-seven.json and formation-wind.json: seven drones in V at 1.5 m, the second in an 8 m/s north wind', () => {
+    const seven = load('formation-seven.json');
+    const windy = load('formation-wind.json');
+    for (const s of [seven, windy]) {
+      expect(s.drones).toHaveLength(7);
+      expect(s.formations).toHaveLength(1);
+      expect(s.formations[0]).toMatchObject({ id: 'f1', shape: 'v', spacingM: 1.5 });
+      expect(s.formations[0]?.members).toEqual(s.drones.map((d) => d.id));
+    }
+    expect(windy.drones).toEqual(seven.drones);
+    expect(seven.wind.speedMps).toBe(0);
+    expect(windy.wind).toEqual({ speedMps: 8, fromDeg: 0, changes: [], turbulence: undefined });
   });
 });
 

@@ -61,4 +61,33 @@ describe('the loader never throws (fast-check)', () => {
       { numRuns: 300 },
     );
   });
+
+  it('obstacles and formations with random values in place of their leaves never throw', () => {
+    const leaf = fc.oneof(
+      fc.double(),
+      fc.integer({ min: -3, max: 3 }),
+      fc.constantFrom('alpha', 'bravo', 'f1', 'box', 'cylinder', 'v', 'offsets', ''),
+      fc.constant(null),
+      fc.constant(undefined),
+      fc.array(fc.constantFrom('alpha', 'bravo', 'zulu', 3), { maxLength: 4 }),
+    );
+    fc.assert(
+      fc.property(fc.array(leaf, { minLength: 16, maxLength: 16 }), (v) => {
+        const s = minimalScene();
+        s['initial'] = {
+          drones: [{ id: 'alpha' }, { id: 'bravo', position: { x: v[0], y: 3, z: v[1] } }],
+          obstacles: [
+            { kind: v[2], position: { x: v[3], y: 0, z: 0 }, size: { x: v[4], y: 1, z: v[5] }, yawDeg: v[6] },
+            { kind: 'cylinder', position: { x: 0, y: v[7], z: 0 }, radiusM: v[8], heightM: 1 },
+          ],
+          formations: [
+            { id: v[9], members: v[10], shape: v[11], spacingM: v[12], offsets: [{ x: v[13], y: 0, z: 0 }] },
+            { id: 'f2', members: ['alpha', v[14]], shape: 'offsets', offsets: v[15] },
+          ],
+        };
+        expect(wellFormed(parseScene(s))).toBe(true);
+      }),
+      { numRuns: 500 },
+    );
+  });
 });
