@@ -2,7 +2,7 @@
  * `quadsim run <scene.json> [--script <file>] [--duration <s>] [--rate <Hz>] [--out <file.csv>] [--seed <n>]`
  * Exit 0 on success; 2 on bad arguments, a bad scene or a bad script (every problem on stderr, nothing run).
  */
-import { createWriteStream, readFileSync } from 'node:fs';
+import { createWriteStream, readFileSync, type WriteStream } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { runHeadless } from './run.ts';
 
@@ -74,7 +74,9 @@ export async function main(argv: readonly string[]): Promise<number> {
   if (problems.length > 0 || 'problem' in scene || (script !== undefined && 'problem' in script))
     return fail(problems);
 
-  const csvStream = values.out === undefined ? undefined : createWriteStream(values.out);
+  // The CSV file is opened only once the run has passed its checks: a failing run leaves it untouched.
+  let csvStream: WriteStream | undefined;
+  const outPath = values.out;
   const lines: string[] = [];
   const result = runHeadless({
     sceneText: scene.text,
@@ -83,10 +85,17 @@ export async function main(argv: readonly string[]): Promise<number> {
     rateHz,
     seed,
     out: (line) => lines.push(line),
-    csv: csvStream === undefined ? undefined : (line) => csvStream.write(`${line}\n`),
+    csv:
+      outPath === undefined
+        ? undefined
+        : (line) => {
+            csvStream ??= createWriteStream(outPath);
+            csvStream.write(`${line}\n`);
+          },
   });
   process.stdout.write(lines.length > 0 ? `${lines.join('\n')}\n` : '');
-  if (csvStream !== undefined) await new Promise<void>((resolve) => csvStream.end(resolve));
+  const stream = csvStream;
+  if (stream !== undefined) await new Promise<void>((resolve) => stream.end(resolve));
   return result.ok ? 0 : fail(result.problems);
 }
 

@@ -4,7 +4,7 @@
  * CSV rows, then a summary line. Host-side only in that it is handed text and writes through
  * callbacks; the CLI wires it to files and stdout, tests call it directly.
  */
-import { checkScriptTargets, parseScript, type ScriptProblem } from '../core/commands/script.ts';
+import { checkScriptTargets, parseScriptLines, type ScriptProblem } from '../core/commands/script.ts';
 import { parseSceneText } from '../core/scene/load.ts';
 import { ScriptRunner } from '../core/sim/scriptRunner.ts';
 import { Simulation, type SimEvent } from '../core/sim/simulation.ts';
@@ -42,23 +42,20 @@ export function runHeadless(options: RunOptions): RunResult {
   const scene = parseSceneText(options.sceneText);
   const problems: string[] = [];
   if (!scene.ok) problems.push(...scene.error.map((p) => `scene: ${p.path}: ${p.message}`));
-  const script = parseScript(options.scriptText ?? '');
-  if (!script.ok) problems.push(...formatScriptProblems(script.error));
-  if (scene.ok && script.ok) {
-    problems.push(
-      ...formatScriptProblems(
-        checkScriptTargets(
-          script.value,
-          scene.value.drones.map((d) => d.id),
-          scene.value.formations.map((f) => f.id),
-        ),
-      ),
-    );
+  // Every problem of the script at once: the lines that parse are checked against the scene too.
+  const script = parseScriptLines(options.scriptText ?? '');
+  const scriptProblems = [...script.problems];
+  if (scene.ok) {
+    const droneIds = scene.value.drones.map((d) => d.id);
+    const formationIds = scene.value.formations.map((f) => f.id);
+    scriptProblems.push(...checkScriptTargets(script.lines, droneIds, formationIds));
   }
-  if (!scene.ok || !script.ok || problems.length > 0) return { ok: false, problems };
+  scriptProblems.sort((a, b) => a.lineNumber - b.lineNumber);
+  problems.push(...formatScriptProblems(scriptProblems));
+  if (!scene.ok || problems.length > 0) return { ok: false, problems };
 
   const sim = new Simulation(scene.value, options.seed === undefined ? {} : { seed: options.seed });
-  const runner = new ScriptRunner(sim, script.value);
+  const runner = new ScriptRunner(sim, script.lines);
   const dt = sim.physicsStepS;
   const sampleEvery = Math.max(1, Math.round(1 / (options.rateHz * dt)));
   const totalSteps = options.durationS === undefined ? undefined : Math.round(options.durationS / dt);

@@ -77,21 +77,34 @@ const parseLine = (raw: string, lineNumber: number): LineResult => {
     : { problem: parsed.error };
 };
 
-/**
- * Parses a whole CLI script. Returns every line, or every problem (one per bad line) in line order.
- * Never throws. Commands are checked by `parseCommandLine`; drone ids against a scene by
- * `checkScriptTargets`.
- */
-export const parseScript = (text: string): Result<ScriptLine[], ScriptProblem[]> => {
-  if (typeof text !== 'string') return err([{ lineNumber: 0, message: 'script is not text' }]);
+/** Every line that parses, and every problem of the lines that do not, in line order. */
+export interface ScriptParse {
+  readonly lines: ScriptLine[];
+  readonly problems: ScriptProblem[];
+}
+
+/** Parses a whole script, keeping the good lines beside the problems (so targets can be checked too). */
+export const parseScriptLines = (text: string): ScriptParse => {
   const lines: ScriptLine[] = [];
   const problems: ScriptProblem[] = [];
+  if (typeof text !== 'string')
+    return { lines, problems: [{ lineNumber: 0, message: 'script is not text' }] };
   text.split(/\r\n|\r|\n/).forEach((raw, index) => {
     const result = parseLine(raw, index + 1);
     if (result === undefined) return;
     if ('line' in result) lines.push(result.line);
     else problems.push({ lineNumber: index + 1, message: result.problem });
   });
+  return { lines, problems };
+};
+
+/**
+ * Parses a whole CLI script. Returns every line, or every problem (one per bad line) in line order.
+ * Never throws. Commands are checked by `parseCommandLine`; drone ids against a scene by
+ * `checkScriptTargets`.
+ */
+export const parseScript = (text: string): Result<ScriptLine[], ScriptProblem[]> => {
+  const { lines, problems } = parseScriptLines(text);
   return problems.length > 0 ? err(problems) : ok(lines);
 };
 

@@ -63,24 +63,36 @@ export interface LoopScales {
   readonly yaw: number;
 }
 
-/** Acceleration of each loop per unit of command (rad/s of rotor speed) at hover in ρ0. */
-function loopAuthority(model: VehicleModel): [number, number, number, number] {
+/**
+ * What one control period of command does, per unit (rad/s of rotor speed), at hover in ρ0: the lift
+ * and tilt accelerations, and the yaw-rate change over the period. With a motor lag the yaw channel
+ * also feels the reaction of spinning the rotors up (J_M·ω̇, see dynamics.ts), which over a 20 ms
+ * period outweighs the counter-torque many times for Table 2's J_M; counting it keeps the yaw loop's
+ * gain per period what Table 4 tuned it for.
+ */
+function loopAuthority(model: VehicleModel, controlPeriodS: number): [number, number, number, number] {
   const wh = hoverRotorSpeedRadPerS(model, REFERENCE_DENSITY_KG_PER_M3);
   const dThrust = 2 * model.thrustCoefficient * wh; // N per rad/s, one rotor
   // X frame: four rotors at R/√2; the + frame mixer's √2 makes it the same.
   const arm = (4 * model.airframe.armLengthM) / Math.SQRT2;
+  const tau = model.motorTimeConstantS;
+  const reached = tau > 0 ? 1 - Math.exp(-controlPeriodS / tau) : 1; // share of a step reached in one period
+  const dragImpulse =
+    2 * model.torqueCoefficient * wh * (tau > 0 ? controlPeriodS - tau * reached : controlPeriodS);
+  const reactionImpulse = tau > 0 ? model.rotorInertiaKgM2 * reached : 0;
   return [
     (4 * dThrust) / model.massKg,
     (arm * dThrust) / model.jx,
     (arm * dThrust) / model.jy,
-    (4 * 2 * model.torqueCoefficient * wh) / model.jz,
+    (4 * (dragImpulse + reactionImpulse)) / model.jz,
   ];
 }
 
-const REFERENCE_AUTHORITY = loopAuthority(buildVehicleModel(APC_450_AIRFRAME));
+const REFERENCE_PERIOD_S = 0.02;
+const REFERENCE_AUTHORITY = loopAuthority(buildVehicleModel(APC_450_AIRFRAME), REFERENCE_PERIOD_S);
 
-export function loopScales(model: VehicleModel): LoopScales {
-  const a = loopAuthority(model);
+export function loopScales(model: VehicleModel, controlPeriodS = REFERENCE_PERIOD_S): LoopScales {
+  const a = loopAuthority(model, controlPeriodS);
   const ratio = (i: 0 | 1 | 2 | 3): number => REFERENCE_AUTHORITY[i] / a[i];
   return { lift: ratio(0), roll: ratio(1), pitch: ratio(2), yaw: ratio(3) };
 }
@@ -106,8 +118,8 @@ export class CascadeController {
     const torqueLimit = CASCADE_LIMITS.maxTorqueFraction * wMax;
     this.velocityEast = new IncrementalPid(gains.horizontalVelocity);
     this.velocityNorth = new IncrementalPid(gains.horizontalVelocity);
-    // The lift PID works around the hover feed-forward, so its limits are relative to it (set per step).
-    this.velocityUp = new IncrementalPid(gains.verticalVelocity, -wMax, wMax);
+    // The lift PID works around the hover feed-forward; its limits follow it (set every update).
+    this.velocityUp = new IncrementalPid(gains.verticalVelocity);
     this.rollRate = new IncrementalPid(gains.tiltRate, -torqueLimit, torqueLimit);
     this.pitchRate = new IncrementalPid(gains.tiltRate, -torqueLimit, torqueLimit);
     this.yawRate = new IncrementalPid(gains.yawRate, -torqueLimit, torqueLimit);
@@ -179,12 +191,12 @@ export class CascadeController {
     // Vertical channel (paper eq. 25): lift around the hover rotor speed.
     const wMax = m.maxRotorSpeedRadPerS;
     const hover = hoverRotorSpeedRadPerS(m, densityRatio * REFERENCE_DENSITY_KG_PER_M3);
-    const liftCorrection = this.velocityUp.update(vdz - vz) * this.scales.lift;
-    const lift = clamp(
-      hover + liftCorrection,
-      CASCADE_LIMITS.minLiftFraction * wMax,
-      CASCADE_LIMITS.maxLiftFraction * wMax,
-    );
+    // The lift limits (5–95 % of ω_max) bound the PID itself, so its sum cannot wind up on long climbs.
+    const minLift = CASCADE_LIMITS.minLiftFraction * wMax;
+    const maxLift = CASCADE_LIMITS.maxLiftFraction * wMax;
+    const liftScale = this.scales.lift;
+    this.velocityUp.setLimits((minLift - hover) / liftScale, (maxLift - hover) / liftScale);
+    const lift = clamp(hover + this.velocityUp.update(vdz - vz) * liftScale, minLift, maxLift);
 
     // Attitude (paper eqs. 26–28): angles in degrees, rates in deg/s.
     const rollRateDesired = g.tiltAngle.kp * (rollDesiredDeg - e.roll * DEG_PER_RAD);

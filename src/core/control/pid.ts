@@ -23,9 +23,15 @@ export class IncrementalPid {
 
   constructor(
     readonly gains: PidGains,
-    private readonly minOutput = -Infinity,
-    private readonly maxOutput = Infinity,
+    private minOutput = -Infinity,
+    private maxOutput = Infinity,
   ) {}
+
+  /** Moves the output limits (a loop whose output is added to a feed-forward that changes). */
+  setLimits(minOutput: number, maxOutput: number): void {
+    this.minOutput = minOutput;
+    this.maxOutput = maxOutput;
+  }
 
   /** One control step with error e = desired − actual; returns the new output. */
   update(error: number): number {

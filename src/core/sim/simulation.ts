@@ -332,7 +332,11 @@ export class Simulation {
       if (contact === 'crash') this.crash(drone, 'hit a surface too fast');
       else if (contact === 'touchdown') {
         this.emit('touchdown', drone, `at z=${drone.z.toFixed(2)} m`);
-        if (drone.phase === 'falling') drone.phase = 'grounded';
+        // A landing cuts the motors on contact, not at the next control period (no bounce).
+        if (drone.phase === 'falling' || drone.active?.command.kind === 'land') {
+          drone.motorsOff();
+          drone.phase = 'grounded';
+        }
       }
       if (drone.phase !== 'crashed' && !drone.onSurface) {
         const obstacle = this.contacts.obstacleTouched(drone, i);

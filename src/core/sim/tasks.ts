@@ -143,6 +143,7 @@ function land(): Task {
     },
     update(drone, ctx) {
       if (drone.onSurface) {
+        // The simulation already cut the motors at touchdown; this covers a drone that was resting.
         drone.motorsOff();
         drone.phase = 'grounded';
         return 'ok';

@@ -23,13 +23,29 @@ export interface PhysicsInput {
   windX: number;
   windY: number;
   windZ: number;
-  /** Commanded rotor speeds, rad/s (held for the step). */
+  /** Commanded rotor speeds, rad/s (held for the step: zero-order hold). */
   readonly rotorCommand: Float64Array;
+}
+
+/**
+ * Rotor speeds over one step, rad/s, and their rates, rad/s²: held constant through the RK4 stages.
+ * Without a motor lag they are the command and zero; with one, the step's exact mean speed and mean
+ * acceleration of the first-order lag (see Rk4Integrator), so any time constant is stable.
+ */
+export interface RotorInput {
+  readonly speedRadPerS: Float64Array;
+  readonly accelerationRadPerS2: Float64Array;
 }
 
 const RPM_PER_RAD_PER_S = 1 / RAD_PER_S_PER_RPM;
 
-export function derivative(s: Float64Array, input: PhysicsInput, m: VehicleModel, out: Float64Array): void {
+export function derivative(
+  s: Float64Array,
+  input: PhysicsInput,
+  rotors: RotorInput,
+  m: VehicleModel,
+  out: Float64Array,
+): void {
   const qw = s[QW] ?? 1;
   const qx = s[QX] ?? 0;
   const qy = s[QY] ?? 0;
@@ -64,7 +80,6 @@ export function derivative(s: Float64Array, input: PhysicsInput, m: VehicleModel
   const ux = inPlane > 1e-9 ? abx / inPlane : 0;
   const uy = inPlane > 1e-9 ? aby / inPlane : 0;
 
-  const lag = m.motorTimeConstantS;
   let fx = 0;
   let fy = 0;
   let fz = 0;
@@ -73,7 +88,7 @@ export function derivative(s: Float64Array, input: PhysicsInput, m: VehicleModel
   let mz = 0;
   let rotorMomentum = 0; // Σ J_M·ω_i along body z, kg·m²/s
   for (let i = 0; i < 4; i++) {
-    const w = lag > 0 ? (s[ROTOR0 + i] ?? 0) : (input.rotorCommand[i] ?? 0);
+    const w = rotors.speedRadPerS[i] ?? 0;
     const spin = m.spin[i] ?? 0;
     const thrust0 = sigma * m.thrustCoefficient * w * w; // paper eq. 11
     const side = sigma * m.sideThrustScale * tableSideThrustN(w * RPM_PER_RAD_PER_S, inPlane); // Table 1
@@ -94,14 +109,10 @@ export function derivative(s: Float64Array, input: PhysicsInput, m: VehicleModel
     mz += spin * sigma * m.torqueCoefficient * w * w;
     // A clockwise rotor's angular momentum points down (−z).
     rotorMomentum -= spin * m.rotorInertiaKgM2 * w;
-    if (lag > 0) {
-      const wDot = ((input.rotorCommand[i] ?? 0) - w) / lag;
-      out[ROTOR0 + i] = wDot;
-      // Spinning a rotor up turns the body the other way.
-      mz += spin * m.rotorInertiaKgM2 * wDot;
-    } else {
-      out[ROTOR0 + i] = 0;
-    }
+    // Spinning a rotor up turns the body the other way (only with a motor lag: otherwise the
+    // zero-order hold makes the speed a step, and the reaction an impulse we leave out).
+    mz += spin * m.rotorInertiaKgM2 * (rotors.accelerationRadPerS2[i] ?? 0);
+    out[ROTOR0 + i] = 0;
   }
   // Gyroscopic moment of the rotors, −Ω × h (paper eq. 6).
   mx -= q * rotorMomentum;

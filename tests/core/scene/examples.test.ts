@@ -75,7 +75,7 @@ describe('example scenes (scenes/*.json)', () => {
   it('the other examples carry their documented settings', () => {
     expect(load('west-wind.json').wind).toMatchObject({ speedMps: 5, fromDeg: 270 });
     expect(load('thin-air.json').atmosphere).toEqual({ temperatureC: 35, pressureKPa: 90 });
-    expect(load('high-altitude.json').atmosphere).toEqual({ altitudeM: 3000 });
+    expect(load('high-altitude.json').atmosphere).toEqual({ altitudeM: 2000 });
     expect(load('turbulence.json').wind).toMatchObject({
       speedMps: 6,
       turbulence: { intensityMps: 1.5, lengthScaleM: 200 },

@@ -1,0 +1,96 @@
+/** The real `quadsim run` CLI (src/node/cli.ts) as a process: exit codes, stdout, stderr, CSV. */
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
+import { REPO_DIR, SCENES_DIR } from '../core/sim/helpers.ts';
+
+const dir = mkdtempSync(join(tmpdir(), 'quadsim-cli-'));
+afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+function cli(args: readonly string[]) {
+  const r = spawnSync('npx', ['tsx', 'src/node/cli.ts', ...args], {
+    cwd: REPO_DIR,
+    encoding: 'utf8',
+    timeout: 60_000,
+  });
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+describe('quadsim run', () => {
+  it('runs a scene and a script: exit 0, one JSON line per reply, a summary, CSV at --rate', () => {
+    const script = join(dir, 'ok.txt');
+    const csv = join(dir, 'ok.csv');
+    writeFileSync(script, '# a short flight\ntakeoff\nup 50\n');
+    const r = cli([
+      'run',
+      join(SCENES_DIR, 'default.json'),
+      '--script',
+      script,
+      '--duration',
+      '5',
+      '--rate',
+      '10',
+      '--out',
+      csv,
+      '--seed',
+      '3',
+    ]);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    const lines = r.stdout
+      .trimEnd()
+      .split('\n')
+      .map((l) => JSON.parse(l) as Record<string, unknown>);
+    expect(lines.slice(0, 2).map((l) => [l.id, l.command, l.reply])).toEqual([
+      ['alpha', 'takeoff', 'ok'],
+      ['alpha', 'up 50', 'ok'],
+    ]);
+    expect(Object.keys(lines[0] ?? {})).toEqual(['t', 'id', 'command', 'reply']);
+    const summary = lines[2]?.summary as { timeS: number } | undefined;
+    expect(lines).toHaveLength(3);
+    expect(summary?.timeS).toBe(5);
+    const rows = readFileSync(csv, 'utf8').trimEnd().split('\n');
+    expect(rows[0]).toBe('t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed');
+    // 5 s at 10 Hz, both ends included.
+    expect(rows.slice(1).map((l) => l.split(',')[0])).toEqual(
+      Array.from({ length: 51 }, (_, i) => (i / 10).toFixed(3)),
+    );
+  });
+
+  it('a bad scene, a bad script and bad arguments: exit 2, every problem on stderr, nothing on stdout', () => {
+    const scene = join(dir, 'bad.json');
+    const script = join(dir, 'bad.txt');
+    writeFileSync(
+      scene,
+      '{"metadata":{"name":"x"},"environment":{"densityKgPerM3":9},"initial":{"drones":[{"id":"alpha"}]},"weather":{"kind":"clear"},"extra":1}',
+    );
+    writeFileSync(script, 'takeoff\nup 5\n\nspin around\n');
+    const bad = cli(['run', scene, '--script', script]);
+    expect(bad.status).toBe(2);
+    expect(bad.stdout).toBe('');
+    expect(bad.stderr).toContain('$.environment.densityKgPerM3');
+    expect(bad.stderr).toContain('extra');
+    expect(bad.stderr).toMatch(/script:2: .*up/);
+    expect(bad.stderr).toMatch(/script:4: /);
+
+    const args = cli(['run', join(SCENES_DIR, 'default.json'), '--rate', 'fast', '--duration', '-1']);
+    expect(args.status).toBe(2);
+    expect(args.stdout).toBe('');
+    expect(args.stderr).toContain('--rate');
+    expect(args.stderr).toContain('--duration');
+  });
+
+  it('a failing run leaves an existing --out file untouched', () => {
+    const script = join(dir, 'typo.txt');
+    const csv = join(dir, 'previous.csv');
+    writeFileSync(script, 'takeof\n');
+    writeFileSync(csv, 'results of an earlier run\n');
+    const r = cli(['run', join(SCENES_DIR, 'default.json'), '--script', script, '--out', csv]);
+    expect(r.status).toBe(2);
+    expect(existsSync(csv)).toBe(true);
+    // Exit 2 means "nothing run" (cli.ts): re-running with a typo must not destroy the earlier data.
+    expect(readFileSync(csv, 'utf8')).toBe('results of an earlier run\n');
+  });
+});
