@@ -6,11 +6,25 @@
 import { parseScene } from '../src/core/scene/load.ts';
 import { Simulation } from '../src/core/sim/simulation.ts';
 
-function sceneWith(count: number): unknown {
+/** 100 pillars and boxes spread over the drones' area, none touching a drone's start. */
+function obstaclesAmong(count: number, side: number): unknown[] {
+  return Array.from({ length: count }, (_, i) => {
+    // Between the drone rows (drones sit on even metres, obstacles at odd ones), 0.3 m wide.
+    const x = ((i * 7) % side) * 2 + 1;
+    const y = ((i * 13) % side) * 2 + 1;
+    return i % 2 === 0
+      ? { kind: 'cylinder', position: { x, y, z: 0 }, radiusM: 0.15, heightM: 3 }
+      : { kind: 'box', position: { x, y, z: 0 }, size: { x: 0.3, y: 0.3, z: 2 }, yawDeg: 30 };
+  });
+}
+
+function sceneWith(count: number, obstacleCount = 0): unknown {
   const side = Math.ceil(Math.sqrt(count));
   const drones = Array.from({ length: count }, (_, i) => ({
     id: `d${String(i)}`,
     position: { x: (i % side) * 2, y: Math.floor(i / side) * 2, z: 5 },
+    // A big battery: one drone runs hours of simulated time per wall-clock second.
+    overrides: { batteryWh: 10000 },
   }));
   return {
     metadata: { name: `bench-${String(count)}` },
@@ -19,19 +33,20 @@ function sceneWith(count: number): unknown {
       pressureKPa: 101.325,
       wind: { speedMps: 4, fromDeg: 270, turbulence: { intensityMps: 0.5 } },
     },
-    initial: { drones },
+    initial: obstacleCount > 0 ? { drones, obstacles: obstaclesAmong(obstacleCount, side) } : { drones },
     weather: { kind: 'clear' },
   };
 }
 
 interface Row {
   drones: number;
+  obstacles: number;
   steps: number;
   seconds: number;
 }
 
-function measure(count: number, minSeconds: number): Row {
-  const parsed = parseScene(sceneWith(count));
+function measure(count: number, minSeconds: number, obstacleCount = 0): Row {
+  const parsed = parseScene(sceneWith(count, obstacleCount));
   if (!parsed.ok) throw new Error(parsed.error.map((p) => `${p.path}: ${p.message}`).join('\n'));
   const sim = new Simulation(parsed.value);
   // Every drone flies a move so the controller and the queue do real work.
@@ -46,17 +61,20 @@ function measure(count: number, minSeconds: number): Row {
     elapsed = Number(process.hrtime.bigint() - start) / 1e9;
   }
   sim.takeReplies();
-  return { drones: count, steps, seconds: elapsed };
+  // Every drone must still be flying, or the figure would count cheap resting drones.
+  const crashed = sim.drones.filter((d) => d.phase !== 'flying').length;
+  if (crashed > 0) throw new Error(`${String(crashed)} drones stopped flying during the benchmark`);
+  return { drones: count, obstacles: obstacleCount, steps, seconds: elapsed };
 }
 
-const rows = [1, 10, 100, 1000].map((n) => measure(n, n >= 1000 ? 6 : 3));
+const rows = [...[1, 10, 100, 1000].map((n) => measure(n, n >= 1000 ? 6 : 3)), measure(1000, 6, 100)];
 const dt = 0.001;
-console.log('| drones | drone-steps/s | simulated s per wall s (real-time factor) |');
-console.log('|---:|---:|---:|');
+console.log('| drones | obstacles | drone-steps/s | simulated s per wall s (real-time factor) |');
+console.log('|---:|---:|---:|---:|');
 for (const r of rows) {
   const droneSteps = (r.drones * r.steps) / r.seconds;
   const realTime = (r.steps * dt) / r.seconds;
   console.log(
-    `| ${String(r.drones)} | ${Math.round(droneSteps).toLocaleString('en-US')} | ${realTime.toFixed(2)} |`,
+    `| ${String(r.drones)} | ${String(r.obstacles)} | ${Math.round(droneSteps).toLocaleString('en-US')} | ${realTime.toFixed(2)} |`,
   );
 }

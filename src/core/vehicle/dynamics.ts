@@ -11,7 +11,7 @@
  * lever arm instead, which balances identically in hover and is the right rigid-body form in flight).
  */
 import { RAD_PER_S_PER_RPM } from '../math/angles.ts';
-import { edgewiseLiftGain, tableSideThrustN } from './sideThrust.ts';
+import { edgewiseLiftGain, SIDE_THRUST_COLUMNS, sideThrustAt, sideThrustColumns } from './sideThrust.ts';
 import type { VehicleModel } from './model.ts';
 import { QW, QX, QY, QZ, ROTOR0, VX, VY, VZ, WX, WY, WZ } from './state.ts';
 
@@ -27,22 +27,72 @@ export interface PhysicsInput {
   readonly rotorCommand: Float64Array;
 }
 
-/**
- * Rotor speeds over one step, rad/s, and their rates, rad/s²: held constant through the RK4 stages.
- * Without a motor lag they are the command and zero; with one, the step's exact mean speed and mean
- * acceleration of the first-order lag (see Rk4Integrator), so any time constant is stable.
- */
-export interface RotorInput {
-  readonly speedRadPerS: Float64Array;
-  readonly accelerationRadPerS2: Float64Array;
-}
-
 const RPM_PER_RAD_PER_S = 1 / RAD_PER_S_PER_RPM;
+
+/**
+ * What the rotors do over one step, held constant through the RK4 stages (`RotorStep.prepare`).
+ * Without a motor lag the speeds are the command and the accelerations zero; with one, the step's exact
+ * mean speed and mean acceleration of the first-order lag (see Rk4Integrator), so any time constant is
+ * stable. Everything that depends only on the speeds is computed here once per step.
+ */
+export class RotorStep {
+  /** Mean rotor speeds over the step, rad/s. */
+  readonly speedRadPerS = new Float64Array(4);
+  /** Mean rotor accelerations over the step, rad/s². */
+  readonly accelerationRadPerS2 = new Float64Array(4);
+  /** Thrust in still air, (ρ/ρ0)·K_T·ω², N (paper eq. 11). */
+  readonly thrustN = new Float64Array(4);
+  /** Counter-torque about body z, signed by spin, (ρ/ρ0)·K_Q·ω², N·m (paper eq. 12). */
+  readonly counterTorqueNm = new Float64Array(4);
+  /** Side thrust at 0 … 5 m/s per rotor, scaled by ρ/ρ0 and the airframe's factor, N (Table 1). */
+  readonly sideColumnsN = new Float64Array(4 * SIDE_THRUST_COLUMNS);
+  /** 1 / (ω·R_prop), s/m (0 for a stopped rotor), for the advance ratio. */
+  readonly inverseTipSpeed = new Float64Array(4);
+
+  private readonly preparedSpeeds = new Float64Array(4).fill(NaN);
+  private preparedDensityRatio = NaN;
+  private preparedModel: VehicleModel | undefined;
+
+  /**
+   * Fills the per-step quantities from `speedRadPerS` (set by the integrator first). Under the
+   * zero-order hold the speeds change once per control period, so most steps reuse the last result.
+   */
+  prepare(m: VehicleModel, densityRatio: number): void {
+    const speeds = this.speedRadPerS;
+    const last = this.preparedSpeeds;
+    if (
+      m === this.preparedModel &&
+      densityRatio === this.preparedDensityRatio &&
+      speeds[0] === last[0] &&
+      speeds[1] === last[1] &&
+      speeds[2] === last[2] &&
+      speeds[3] === last[3]
+    ) {
+      return;
+    }
+    last.set(speeds);
+    this.preparedDensityRatio = densityRatio;
+    this.preparedModel = m;
+    for (let i = 0; i < 4; i++) {
+      const w = this.speedRadPerS[i] ?? 0;
+      this.thrustN[i] = densityRatio * m.thrustCoefficient * w * w;
+      this.counterTorqueNm[i] = (m.spin[i] ?? 0) * densityRatio * m.torqueCoefficient * w * w;
+      const offset = i * SIDE_THRUST_COLUMNS;
+      sideThrustColumns(w * RPM_PER_RAD_PER_S, this.sideColumnsN, offset);
+      const scale = densityRatio * m.sideThrustScale;
+      for (let k = 0; k < SIDE_THRUST_COLUMNS; k++) {
+        this.sideColumnsN[offset + k] = (this.sideColumnsN[offset + k] ?? 0) * scale;
+      }
+      const tip = w * m.propellerRadiusM;
+      this.inverseTipSpeed[i] = tip > 1 ? 1 / tip : 0;
+    }
+  }
+}
 
 export function derivative(
   s: Float64Array,
   input: PhysicsInput,
-  rotors: RotorInput,
+  rotors: RotorStep,
   m: VehicleModel,
   out: Float64Array,
 ): void {
@@ -90,9 +140,10 @@ export function derivative(
   for (let i = 0; i < 4; i++) {
     const w = rotors.speedRadPerS[i] ?? 0;
     const spin = m.spin[i] ?? 0;
-    const thrust0 = sigma * m.thrustCoefficient * w * w; // paper eq. 11
-    const side = sigma * m.sideThrustScale * tableSideThrustN(w * RPM_PER_RAD_PER_S, inPlane); // Table 1
-    const lift = thrust0 * (1 + m.sideThrustScale * edgewiseLiftGain(w, inPlane, m.propellerRadiusM));
+    const side = sideThrustAt(rotors.sideColumnsN, i * SIDE_THRUST_COLUMNS, inPlane); // Table 1
+    const lift =
+      (rotors.thrustN[i] ?? 0) *
+      (1 + m.sideThrustScale * edgewiseLiftGain(inPlane * (rotors.inverseTipSpeed[i] ?? 0)));
     const hx = side * ux;
     const hy = side * uy;
     fx += hx;
@@ -106,7 +157,7 @@ export function derivative(
     my += rz * hx - rx * lift;
     mz += rx * hy - ry * hx;
     // Counter-torque (paper eq. 12): clockwise rotors (spin +1) push the body counter-clockwise.
-    mz += spin * sigma * m.torqueCoefficient * w * w;
+    mz += rotors.counterTorqueNm[i] ?? 0;
     // A clockwise rotor's angular momentum points down (−z).
     rotorMomentum -= spin * m.rotorInertiaKgM2 * w;
     // Spinning a rotor up turns the body the other way (only with a motor lag: otherwise the

@@ -3,9 +3,12 @@
  * wind, density) are held over the step: the zero-order hold between the 20 ms controller and the
  * physics step (default 1 ms). Scratch buffers live in the integrator, so a step allocates nothing.
  */
-import { derivative, type PhysicsInput, type RotorInput } from './dynamics.ts';
+import { derivative, RotorStep, type PhysicsInput } from './dynamics.ts';
 import type { VehicleModel } from './model.ts';
 import { QW, QX, QY, QZ, ROTOR0, STATE_SIZE } from './state.ts';
+
+/** The rigid-body part of the state (the rotor speeds after it are set by `rotorSpeeds`, not integrated). */
+const RIGID = ROTOR0;
 
 /** Magnitudes below this are physically zero in every state entry (m, m/s, rad/s, quaternion). */
 const TINY = 1e-30;
@@ -16,25 +19,23 @@ export class Rk4Integrator {
   private readonly k3 = new Float64Array(STATE_SIZE);
   private readonly k4 = new Float64Array(STATE_SIZE);
   private readonly stage = new Float64Array(STATE_SIZE);
-  private readonly rotors: RotorInput = {
-    speedRadPerS: new Float64Array(4),
-    accelerationRadPerS2: new Float64Array(4),
-  };
+  private readonly rotors = new RotorStep();
   private readonly rotorEnd = new Float64Array(4);
 
   /** Advances `state` in place by `dtS` seconds. */
   step(state: Float64Array, input: PhysicsInput, model: VehicleModel, dtS: number): void {
     const { k1, k2, k3, k4, stage, rotors } = this;
     this.rotorSpeeds(state, input, model.motorTimeConstantS, dtS);
+    rotors.prepare(model, input.densityRatio);
     derivative(state, input, rotors, model, k1);
-    for (let i = 0; i < STATE_SIZE; i++) stage[i] = (state[i] ?? 0) + 0.5 * dtS * (k1[i] ?? 0);
+    for (let i = 0; i < RIGID; i++) stage[i] = (state[i] ?? 0) + 0.5 * dtS * (k1[i] ?? 0);
     derivative(stage, input, rotors, model, k2);
-    for (let i = 0; i < STATE_SIZE; i++) stage[i] = (state[i] ?? 0) + 0.5 * dtS * (k2[i] ?? 0);
+    for (let i = 0; i < RIGID; i++) stage[i] = (state[i] ?? 0) + 0.5 * dtS * (k2[i] ?? 0);
     derivative(stage, input, rotors, model, k3);
-    for (let i = 0; i < STATE_SIZE; i++) stage[i] = (state[i] ?? 0) + dtS * (k3[i] ?? 0);
+    for (let i = 0; i < RIGID; i++) stage[i] = (state[i] ?? 0) + dtS * (k3[i] ?? 0);
     derivative(stage, input, rotors, model, k4);
     const sixth = dtS / 6;
-    for (let i = 0; i < STATE_SIZE; i++) {
+    for (let i = 0; i < RIGID; i++) {
       const next =
         (state[i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
       // Flush what decays towards zero (a still drone's rates) before it becomes subnormal: subnormal

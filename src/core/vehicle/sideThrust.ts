@@ -20,16 +20,49 @@ const TABLE_1_N = new Float64Array([
   0.0593, 0.0748, 0.0178, 0.034, 0.0506, 0.0676, 0.085, 0.0201, 0.0384, 0.057, 0.076, 0.0953,
 ]);
 
-/** Side thrust of one row (rpm index `row`) at in-plane airspeed `windMps`, N; linear past 5 m/s. */
-function rowAt(row: number, windMps: number): number {
-  const base = row * WIND_COLUMNS;
-  const position = windMps / WIND_STEP_MPS; // 0 … ∞, columns sit at 1 … 5
-  if (position <= 1) return (TABLE_1_N[base] ?? 0) * position;
-  const lower = position >= WIND_COLUMNS ? WIND_COLUMNS - 2 : Math.floor(position) - 1;
-  const a = TABLE_1_N[base + lower] ?? 0;
-  const b = TABLE_1_N[base + lower + 1] ?? 0;
-  return a + (b - a) * (position - 1 - lower);
+/** Entries per rotor speed in `sideThrustColumns`: the side thrust at 0, 1, …, 5 m/s. */
+export const SIDE_THRUST_COLUMNS = WIND_COLUMNS + 1;
+
+/**
+ * Table 1 at one rotor speed: the side thrust at in-plane airspeeds 0, 1, …, 5 m/s, N, written to
+ * `out[offset … offset + 5]` (interpolated or extrapolated in rpm as the module comment says). With
+ * `sideThrustAt` it is the bilinear interpolation of the table, split so the rpm part — constant over
+ * a physics step — is done once per step.
+ */
+export function sideThrustColumns(rotorRpm: number, out: Float64Array, offset: number): void {
+  out[offset] = 0;
+  const first = RPM_ROWS[0];
+  if (!(rotorRpm > 0)) {
+    for (let k = 1; k < SIDE_THRUST_COLUMNS; k++) out[offset + k] = 0;
+    return;
+  }
+  if (rotorRpm <= first) {
+    const scale = rotorRpm / first;
+    for (let k = 1; k < SIDE_THRUST_COLUMNS; k++) out[offset + k] = (TABLE_1_N[k - 1] ?? 0) * scale;
+    return;
+  }
+  const position = (rotorRpm - first) / RPM_STEP; // rows at 0 … 4
+  const lower = position >= RPM_ROWS.length - 1 ? RPM_ROWS.length - 2 : Math.floor(position);
+  const fraction = position - lower;
+  for (let k = 1; k < SIDE_THRUST_COLUMNS; k++) {
+    const a = TABLE_1_N[lower * WIND_COLUMNS + k - 1] ?? 0;
+    const b = TABLE_1_N[(lower + 1) * WIND_COLUMNS + k - 1] ?? 0;
+    out[offset + k] = a + (b - a) * fraction;
+  }
 }
+
+/** Side thrust at an in-plane airspeed from one rotor's columns, N (linear past 5 m/s, never < 0). */
+export function sideThrustAt(columns: Float64Array, offset: number, inPlaneAirspeedMps: number): number {
+  if (!(inPlaneAirspeedMps > 0)) return 0;
+  const position = inPlaneAirspeedMps / WIND_STEP_MPS;
+  const lower = position >= WIND_COLUMNS - 1 ? WIND_COLUMNS - 1 : Math.floor(position);
+  const a = columns[offset + lower] ?? 0;
+  const b = columns[offset + lower + 1] ?? 0;
+  const value = a + (b - a) * (position - lower);
+  return value > 0 ? value : 0;
+}
+
+const _columns = new Float64Array(SIDE_THRUST_COLUMNS);
 
 /**
  * Side thrust of one APC 10×4.7SF rotor at reference density, N (paper Table 1).
@@ -37,15 +70,8 @@ function rowAt(row: number, windMps: number): number {
  * @param inPlaneAirspeedMps airspeed in the rotor plane, m/s (≥ 0)
  */
 export function tableSideThrustN(rotorRpm: number, inPlaneAirspeedMps: number): number {
-  if (!(inPlaneAirspeedMps > 0) || !(rotorRpm > 0)) return 0;
-  const first = RPM_ROWS[0];
-  if (rotorRpm <= first) return Math.max(0, rowAt(0, inPlaneAirspeedMps) * (rotorRpm / first));
-  const position = (rotorRpm - first) / RPM_STEP; // rows at 0 … 4
-  const lower = position >= RPM_ROWS.length - 1 ? RPM_ROWS.length - 2 : Math.floor(position);
-  const a = rowAt(lower, inPlaneAirspeedMps);
-  const b = rowAt(lower + 1, inPlaneAirspeedMps);
-  const value = a + (b - a) * (position - lower);
-  return value > 0 ? value : 0;
+  sideThrustColumns(rotorRpm, _columns, 0);
+  return sideThrustAt(_columns, 0, inPlaneAirspeedMps);
 }
 
 /** The advance ratio above which the edgewise-lift gain is held constant (blade-element theory's range). */
@@ -53,16 +79,20 @@ const MAX_ADVANCE_RATIO = 0.4;
 
 /**
  * Fractional extra lift of a fixed-pitch rotor in edgewise flow, from blade-element theory:
- * C_T ∝ θ/3·(1 + 3/2·μ²), μ = V/(ωR). The paper lists "extra lift" (§3.2.2) but gives no table.
+ * C_T ∝ θ/3·(1 + 3/2·μ²), with the advance ratio μ = V/(ωR) (capped at 0.4). The paper lists "extra
+ * lift" (§3.2.2) but gives no table.
  */
-export function edgewiseLiftGain(
+export function edgewiseLiftGain(advanceRatio: number): number {
+  const mu = advanceRatio > MAX_ADVANCE_RATIO ? MAX_ADVANCE_RATIO : advanceRatio > 0 ? advanceRatio : 0;
+  return 1.5 * mu * mu;
+}
+
+/** The advance ratio V/(ωR) of a rotor; 0 when the tip speed is below 1 m/s (a stopped rotor). */
+export function advanceRatio(
   rotorSpeedRadPerS: number,
   inPlaneAirspeedMps: number,
   propRadiusM: number,
 ): number {
   const tipSpeed = rotorSpeedRadPerS * propRadiusM;
-  if (!(tipSpeed > 1)) return 0;
-  let mu = inPlaneAirspeedMps / tipSpeed;
-  if (mu > MAX_ADVANCE_RATIO) mu = MAX_ADVANCE_RATIO;
-  return 1.5 * mu * mu;
+  return tipSpeed > 1 ? inPlaneAirspeedMps / tipSpeed : 0;
 }

@@ -6,13 +6,16 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { mixRotorSpeeds } from '../../../src/core/control/mixer.ts';
 import { APC_450_AIRFRAME, type FrameLayout } from '../../../src/core/vehicle/airframe.ts';
-import { derivative, type RotorInput, type PhysicsInput } from '../../../src/core/vehicle/dynamics.ts';
-import { buildVehicleModel } from '../../../src/core/vehicle/model.ts';
+import { derivative, RotorStep, type PhysicsInput } from '../../../src/core/vehicle/dynamics.ts';
+import { type VehicleModel, buildVehicleModel } from '../../../src/core/vehicle/model.ts';
 import { initialState, STATE_SIZE, WX, WY, WZ } from '../../../src/core/vehicle/state.ts';
 
 /** Rotor speeds held over the step with no motor lag: the command itself, no acceleration. */
-function heldRotors(command: Float64Array): RotorInput {
-  return { speedRadPerS: command, accelerationRadPerS2: new Float64Array(4) };
+function heldRotors(model: VehicleModel, command: Float64Array, densityRatio = 1): RotorStep {
+  const rotors = new RotorStep();
+  rotors.speedRadPerS.set(command);
+  rotors.prepare(model, densityRatio);
+  return rotors;
 }
 
 const W_MAX = APC_450_AIRFRAME.maxRotorSpeedRadPerS;
@@ -35,7 +38,7 @@ function angularAcceleration(frame: FrameLayout, rotors: readonly number[]): [nu
     rotorCommand: Float64Array.from(rotors),
   };
   const out = new Float64Array(STATE_SIZE);
-  derivative(initialState([0, 0, 10], 0), input, heldRotors(input.rotorCommand), model, out);
+  derivative(initialState([0, 0, 10], 0), input, heldRotors(model, input.rotorCommand), model, out);
   return [out[WX] ?? 0, out[WY] ?? 0, out[WZ] ?? 0];
 }
 

@@ -7,13 +7,16 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { eulerFromQuaternion, quaternionFromEuler } from '../../../src/core/math/quaternion.ts';
 import { APC_450_AIRFRAME } from '../../../src/core/vehicle/airframe.ts';
-import { derivative, type RotorInput, type PhysicsInput } from '../../../src/core/vehicle/dynamics.ts';
-import { buildVehicleModel } from '../../../src/core/vehicle/model.ts';
+import { derivative, RotorStep, type PhysicsInput } from '../../../src/core/vehicle/dynamics.ts';
+import { type VehicleModel, buildVehicleModel } from '../../../src/core/vehicle/model.ts';
 import { QW, STATE_SIZE, VX, WX } from '../../../src/core/vehicle/state.ts';
 
 /** Rotor speeds held over the step with no motor lag: the command itself, no acceleration. */
-function heldRotors(command: Float64Array): RotorInput {
-  return { speedRadPerS: command, accelerationRadPerS2: new Float64Array(4) };
+function heldRotors(model: VehicleModel, command: Float64Array, densityRatio = 1): RotorStep {
+  const rotors = new RotorStep();
+  rotors.speedRadPerS.set(command);
+  rotors.prepare(model, densityRatio);
+  return rotors;
 }
 
 type Vec = [number, number, number];
@@ -136,7 +139,7 @@ describe('eq. 3: body → world rotation', () => {
         const s = new Float64Array(STATE_SIZE);
         quaternionFromEuler(r, p, y, s, QW);
         const out = new Float64Array(STATE_SIZE);
-        derivative(s, input, heldRotors(input.rotorCommand), model, out);
+        derivative(s, input, heldRotors(model, input.rotorCommand), model, out);
         const want = apply(mul(Rz(y), mul(Ry(p), Rx(r))), [0, 0, thrustPerMass]);
         want[2] -= model.gravityMps2;
         for (let i = 0; i < 3; i++)
@@ -182,7 +185,7 @@ describe('eq. 2: Euler rates ↔ body rates', () => {
       const [dPhi, dTheta, dPsi] = rates(t);
       s.set(bodyRates(phi, theta, dPhi, dTheta, dPsi), WX);
       const out = new Float64Array(STATE_SIZE);
-      derivative(s, input, heldRotors(input.rotorCommand), model, out);
+      derivative(s, input, heldRotors(model, input.rotorCommand), model, out);
       return out.slice(QW, QW + 4);
     };
     const [r0, p0, y0] = angles(0);

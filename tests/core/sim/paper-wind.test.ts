@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { GRAVITY_MPS2, REFERENCE_DENSITY_KG_PER_M3 } from '../../../src/core/vehicle/airframe.ts';
-import { edgewiseLiftGain, tableSideThrustN } from '../../../src/core/vehicle/sideThrust.ts';
+import { advanceRatio, edgewiseLiftGain, tableSideThrustN } from '../../../src/core/vehicle/sideThrust.ts';
 import type { Airframe } from '../../../src/core/vehicle/airframe.ts';
 import { DEG, firstDroneOf, onlyDrone, runFor, simOf } from './helpers.ts';
 
@@ -36,7 +36,11 @@ function expectedLeanRad(a: Airframe, densityKgPerM3: number, windMps: number): 
   const forces = (theta: number, w: number) => {
     const inPlane = windMps * Math.cos(theta);
     const lift =
-      sigma * a.thrustCoefficient * w * w * (1 + s * edgewiseLiftGain(w, inPlane, a.propellerRadiusM));
+      sigma *
+      a.thrustCoefficient *
+      w *
+      w *
+      (1 + s * edgewiseLiftGain(advanceRatio(w, inPlane, a.propellerRadiusM)));
     const side = sigma * s * tableSideThrustN(w * RPM_PER_RAD_PER_S, inPlane);
     const drag = sigma * a.dragCoefficient * windMps;
     return {

@@ -1,7 +1,7 @@
 /** The paper's Table 1 (rotor side thrust in wind): interpolation and the documented extrapolation. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { edgewiseLiftGain, tableSideThrustN } from '../../../src/core/vehicle/sideThrust.ts';
+import { advanceRatio, edgewiseLiftGain, tableSideThrustN } from '../../../src/core/vehicle/sideThrust.ts';
 
 const RPM = [2500, 3000, 3500, 4000, 4500] as const;
 /** paper-tables.md, Table 1, N: rows by rpm, columns 1…5 m/s. */
@@ -74,9 +74,9 @@ describe('tableSideThrustN (paper Table 1)', () => {
 
 describe('edgewiseLiftGain', () => {
   it('is 1.5·μ² with μ = V/(ω·R), zero in still air, held above μ = 0.4', () => {
-    expect(edgewiseLiftGain(560, 0, 0.127)).toBe(0);
+    expect(edgewiseLiftGain(advanceRatio(560, 0, 0.127))).toBe(0);
     const mu = 8 / (560 * 0.127);
-    expect(edgewiseLiftGain(560, 8, 0.127)).toBeCloseTo(1.5 * mu * mu, 12);
-    expect(edgewiseLiftGain(100, 50, 0.127)).toBeCloseTo(1.5 * 0.4 * 0.4, 12);
+    expect(edgewiseLiftGain(advanceRatio(560, 8, 0.127))).toBeCloseTo(1.5 * mu * mu, 12);
+    expect(edgewiseLiftGain(advanceRatio(100, 50, 0.127))).toBeCloseTo(1.5 * 0.4 * 0.4, 12);
   });
 });
