@@ -50,7 +50,7 @@ export class Contacts {
 
   /** Height of the highest support under a point at or just below it, m (ground or an obstacle top). */
   surfaceBelow(x: number, y: number, z: number): number {
-    return this.index.surfaceBelowM(x, y, z, GROUND_Z_M);
+    return this.obstacles.length === 0 ? GROUND_Z_M : this.index.surfaceBelowM(x, y, z, GROUND_Z_M);
   }
 
   /** The obstacle a drone touches other than by resting on its top, or undefined. */

@@ -39,8 +39,25 @@ export class Battery {
     return shaft / a.driveEfficiency + (shaft > 0 ? a.avionicsPowerW : 0);
   }
 
+  private readonly lastSpeeds = new Float64Array(4).fill(NaN);
+  private lastDensityRatio = NaN;
+  private lastPowerW = 0;
+
+  /** Draws the step's energy. The power is recomputed only when the rotor speeds or the air change. */
   drain(model: VehicleModel, state: Float64Array, densityRatio: number, dtS: number): void {
-    const left = this.energyJ - Battery.powerW(model, state, densityRatio) * dtS;
+    const last = this.lastSpeeds;
+    if (
+      densityRatio !== this.lastDensityRatio ||
+      state[ROTOR0] !== last[0] ||
+      state[ROTOR0 + 1] !== last[1] ||
+      state[ROTOR0 + 2] !== last[2] ||
+      state[ROTOR0 + 3] !== last[3]
+    ) {
+      this.lastPowerW = Battery.powerW(model, state, densityRatio);
+      this.lastDensityRatio = densityRatio;
+      for (let i = 0; i < 4; i++) last[i] = state[ROTOR0 + i] ?? 0;
+    }
+    const left = this.energyJ - this.lastPowerW * dtS;
     this.energyJ = left > 0 ? left : 0;
   }
 }

@@ -11,7 +11,7 @@
  * lever arm instead, which balances identically in hover and is the right rigid-body form in flight).
  */
 import { RAD_PER_S_PER_RPM } from '../math/angles.ts';
-import { edgewiseLiftGain, SIDE_THRUST_COLUMNS, sideThrustAt, sideThrustColumns } from './sideThrust.ts';
+import { edgewiseLiftGain, SIDE_THRUST_COLUMNS, sideThrustColumn, sideThrustColumns } from './sideThrust.ts';
 import type { VehicleModel } from './model.ts';
 import { QW, QX, QY, QZ, ROTOR0, VX, VY, VZ, WX, WY, WZ } from './state.ts';
 
@@ -129,6 +129,9 @@ export function derivative(
   const inPlane = Math.sqrt(abx * abx + aby * aby);
   const ux = inPlane > 1e-9 ? abx / inPlane : 0;
   const uy = inPlane > 1e-9 ? aby / inPlane : 0;
+  // Every rotor sees the same in-plane airspeed: find its place among Table 1's columns once.
+  const column = sideThrustColumn(inPlane);
+  const columnFraction = inPlane - column;
 
   let fx = 0;
   let fy = 0;
@@ -140,7 +143,10 @@ export function derivative(
   for (let i = 0; i < 4; i++) {
     const w = rotors.speedRadPerS[i] ?? 0;
     const spin = m.spin[i] ?? 0;
-    const side = sideThrustAt(rotors.sideColumnsN, i * SIDE_THRUST_COLUMNS, inPlane); // Table 1
+    const base = i * SIDE_THRUST_COLUMNS + column;
+    const a = rotors.sideColumnsN[base] ?? 0;
+    const sideRaw = inPlane > 0 ? a + ((rotors.sideColumnsN[base + 1] ?? 0) - a) * columnFraction : 0;
+    const side = sideRaw > 0 ? sideRaw : 0; // Table 1, as sideThrustAt
     const lift =
       (rotors.thrustN[i] ?? 0) *
       (1 + m.sideThrustScale * edgewiseLiftGain(inPlane * (rotors.inverseTipSpeed[i] ?? 0)));

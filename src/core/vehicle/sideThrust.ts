@@ -51,11 +51,17 @@ export function sideThrustColumns(rotorRpm: number, out: Float64Array, offset: n
   }
 }
 
+/** The column of `sideThrustColumns` below an airspeed (the last but one past 5 m/s: extrapolation). */
+export function sideThrustColumn(inPlaneAirspeedMps: number): number {
+  const position = inPlaneAirspeedMps / WIND_STEP_MPS;
+  return position >= WIND_COLUMNS - 1 ? WIND_COLUMNS - 1 : position > 0 ? Math.floor(position) : 0;
+}
+
 /** Side thrust at an in-plane airspeed from one rotor's columns, N (linear past 5 m/s, never < 0). */
 export function sideThrustAt(columns: Float64Array, offset: number, inPlaneAirspeedMps: number): number {
   if (!(inPlaneAirspeedMps > 0)) return 0;
   const position = inPlaneAirspeedMps / WIND_STEP_MPS;
-  const lower = position >= WIND_COLUMNS - 1 ? WIND_COLUMNS - 1 : Math.floor(position);
+  const lower = sideThrustColumn(inPlaneAirspeedMps);
   const a = columns[offset + lower] ?? 0;
   const b = columns[offset + lower + 1] ?? 0;
   const value = a + (b - a) * (position - lower);
