@@ -33,7 +33,7 @@ export const COMMAND_HELP: readonly CommandHelp[] = [
   { usage: 'land', description: 'land where the drone is (paper Table 3)' },
   { usage: 'emergency', description: 'stop the motors at once (paper Table 3)' },
   { usage: 'stop', description: 'hover where the drone is; accepted at any time' },
-  { usage: 'keepalive', description: 'reset the 15 s no-command auto-landing timer' },
+  { usage: 'keepalive', description: 'answers ok (a Tello lands by itself after 15 s without a command)' },
   ...(['up', 'down', 'left', 'right', 'forward', 'back'] as const).map((d) => ({
     usage: `${d} <cm>`,
     description: `fly ${d} by ${r(LIMITS.moveCm, ' cm')}, body frame (paper Table 3)`,
@@ -55,7 +55,7 @@ export const COMMAND_HELP: readonly CommandHelp[] = [
   },
   {
     usage: 'rc <a> <b> <c> <d>',
-    description: `sticks: left/right, forward/back, up/down, yaw, each ${r(LIMITS.rcStick, '')} (no answer)`,
+    description: `sticks: left/right, forward/back, up/down, yaw, each ${r(LIMITS.rcStick, '')}; full stick = the current speed, 90°/s of yaw (answers ok here; a Tello sends nothing)`,
   },
   {
     usage: 'battery? speed? height? attitude? baro? tof?',

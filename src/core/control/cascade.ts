@@ -21,8 +21,9 @@ import { IncrementalPid } from './pid.ts';
 /** What the flight logic asks of the controller. World ENU, SI; yaw unwrapped (may exceed ±π). */
 export interface ControlSetpoint {
   /**
-   * `position`: fly to the target (velocity* are a feed-forward); `velocity`: hold velocity* and the
-   * yaw rate (rc sticks).
+   * `position`: fly to the target (velocity* are a world feed-forward). `velocity` (rc sticks): fly at
+   * velocityX forward and velocityY left of the current heading, velocityZ up, turning at the yaw rate;
+   * an axis whose command is zero holds its target instead.
    */
   mode: 'position' | 'velocity';
   targetX: number;
@@ -164,9 +165,16 @@ export class CascadeController {
           ? -sp.descentRateMps
           : g.verticalPosition.kp * (sp.targetZ - (state[PZ] ?? 0)) + sp.velocityZ; // paper eq. 24
     } else {
-      vdx = sp.velocityX;
-      vdy = sp.velocityY;
-      vdz = sp.velocityZ;
+      // rc sticks: velocities in the heading frame, turned with the drone; an axis at rest holds.
+      const heading = this.yawUnwrappedRad;
+      if (sp.velocityX === 0 && sp.velocityY === 0) {
+        vdx = g.horizontalPosition.kp * (sp.targetX - (state[PX] ?? 0));
+        vdy = g.horizontalPosition.kp * (sp.targetY - (state[PY] ?? 0));
+      } else {
+        vdx = Math.cos(heading) * sp.velocityX - Math.sin(heading) * sp.velocityY;
+        vdy = Math.sin(heading) * sp.velocityX + Math.cos(heading) * sp.velocityY;
+      }
+      vdz = sp.velocityZ !== 0 ? sp.velocityZ : g.verticalPosition.kp * (sp.targetZ - (state[PZ] ?? 0));
     }
     const limit = Math.min(sp.speedLimitMps, m.airframe.maxHorizontalSpeedMps);
     const speed = Math.hypot(vdx, vdy);
@@ -206,7 +214,7 @@ export class CascadeController {
     const pitchTorque =
       this.pitchRate.update(pitchRateDesired - (state[WY] ?? 0) * DEG_PER_RAD) * this.scales.pitch;
     let yawRateDesired: number;
-    if (sp.mode === 'position') {
+    if (sp.mode === 'position' || sp.yawRateRadPerS === 0) {
       const maxYaw = CASCADE_LIMITS.maxYawErrorDeg;
       const yawErrorDeg = clamp((sp.targetYawRad - this.yawUnwrappedRad) * DEG_PER_RAD, -maxYaw, maxYaw);
       yawRateDesired = g.yawAngle.kp * yawErrorDeg;

@@ -216,14 +216,13 @@ function rc(command: Extract<DroneCommand, { kind: 'rc' }>): Task {
       drone.holdHere();
       return 'ok';
     }
+    // Axes released now hold where the drone is; the others follow their stick.
+    drone.holdHere();
     const sp = drone.setpoint;
     const horizontal = Math.min(drone.speedMps, drone.airframe.maxHorizontalSpeedMps);
-    const forward = (forwardBack / 100) * horizontal;
-    const left = (-leftRight / 100) * horizontal;
-    const heading = drone.controller.yawUnwrappedRad;
     sp.mode = 'velocity';
-    sp.velocityX = Math.cos(heading) * forward - Math.sin(heading) * left;
-    sp.velocityY = Math.sin(heading) * forward + Math.cos(heading) * left;
+    sp.velocityX = (forwardBack / 100) * horizontal;
+    sp.velocityY = (-leftRight / 100) * horizontal;
     sp.velocityZ = (upDown / 100) * Math.min(drone.speedMps, drone.airframe.maxVerticalSpeedMps);
     sp.yawRateRadPerS = (-yaw / 100) * RC_MAX_YAW_RATE_RAD_PER_S;
     sp.speedLimitMps = horizontal;
