@@ -55,12 +55,13 @@ describe('script timing', () => {
     // Different moves: the replies come in order of completion, not of submission.
     const mixed = run(
       'three-drones',
-      'all: takeoff\nalpha: up 300 &\nbravo: up 100 &\ncharlie: up 200 &\nsync',
+      // Distances far apart, so the order of completion does not hang on a few cm of overshoot.
+      'all: takeoff\nalpha: up 500 &\nbravo: up 50 &\ncharlie: up 200 &\nsync',
     );
     const order = mixed.replies.slice(1).map((r) => r.id);
     expect(order).toEqual(['bravo', 'charlie', 'alpha']);
     // Sequentially, the three moves take longer than the longest one alone.
-    const serial = run('three-drones', 'all: takeoff\nalpha: up 300\nbravo: up 100\ncharlie: up 200');
+    const serial = run('three-drones', 'all: takeoff\nalpha: up 500\nbravo: up 50\ncharlie: up 200');
     const end = (r: typeof mixed) => Math.max(...r.replies.map((x) => x.t));
     expect(end(serial) - end(mixed)).toBeGreaterThan(1); // each up takes > 1 s
   });

@@ -120,7 +120,12 @@ export class CascadeController {
     this.velocityEast = new IncrementalPid(gains.horizontalVelocity);
     this.velocityNorth = new IncrementalPid(gains.horizontalVelocity);
     // The lift PID works around the hover feed-forward; its limits follow it (set every update).
-    this.velocityUp = new IncrementalPid(gains.verticalVelocity);
+    this.velocityUp = new IncrementalPid(
+      gains.verticalVelocity,
+      -Infinity,
+      Infinity,
+      CASCADE_LIMITS.verticalIntegralBandMps,
+    );
     this.rollRate = new IncrementalPid(gains.tiltRate, -torqueLimit, torqueLimit);
     this.pitchRate = new IncrementalPid(gains.tiltRate, -torqueLimit, torqueLimit);
     this.yawRate = new IncrementalPid(gains.yawRate, -torqueLimit, torqueLimit);

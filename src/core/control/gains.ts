@@ -47,4 +47,11 @@ export const CASCADE_LIMITS = {
   maxLiftFraction: 0.95,
   /** Each torque command as a fraction of ω_max (paper §3.3.7). */
   maxTorqueFraction: 0.25,
+  /**
+   * Integral separation of the vertical-velocity PID, m/s: its sum grows only while the error is
+   * within this band (not in the paper). Without it the sum (Ki = 1 per step) winds down while a climb
+   * brakes and the drone sags 27 cm below its target after arriving (measured on `up 500`); with it the
+   * step settles in 3.2 s instead of 5.2 s with 4 % overshoot, Table 4's P–P cascade's own.
+   */
+  verticalIntegralBandMps: 0.5,
 } as const;

@@ -25,6 +25,8 @@ export class IncrementalPid {
     readonly gains: PidGains,
     private minOutput = -Infinity,
     private maxOutput = Infinity,
+    /** Integral separation: the sum only grows while |e| ≤ this (Infinity: always). */
+    private readonly integralBand = Infinity,
   ) {}
 
   /** Moves the output limits (a loop whose output is added to a feed-forward that changes). */
@@ -37,7 +39,7 @@ export class IncrementalPid {
   update(error: number): number {
     const e = Number.isFinite(error) ? error : 0;
     const { kp, ki, kd } = this.gains;
-    const sum = this.errorSum + e;
+    const sum = Math.abs(e) <= this.integralBand ? this.errorSum + e : this.errorSum;
     const unclamped = kp * e + ki * sum + kd * (e - this.previousError);
     let u = unclamped;
     if (u > this.maxOutput) u = this.maxOutput;
