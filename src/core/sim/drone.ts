@@ -184,6 +184,22 @@ export class Drone {
     return wasAirborne ? 'touchdown' : undefined;
   }
 
+  /** Starts the drone resting on a surface (a scene that places it on an obstacle top). */
+  placeOnSurface(surfaceZ: number): void {
+    this.phase = 'grounded';
+    this.motorsOff();
+    this.state.fill(0, ROTOR0, ROTOR0 + 4);
+    this.restOn(surfaceZ);
+    this.takeoffSurfaceM = surfaceZ;
+    this.holdHere();
+  }
+
+  /** A crash stops the drone's horizontal motion where it hit; it then falls (and rests). */
+  stopHorizontal(): void {
+    this.state[VX] = 0;
+    this.state[VY] = 0;
+  }
+
   /** Puts the drone at rest on a surface: level, keeping its heading, no motion. */
   private restOn(surfaceZ: number): void {
     const s = this.state;

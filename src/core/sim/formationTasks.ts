@@ -7,6 +7,7 @@ import type { DroneCommand } from '../commands/command.ts';
 import type { FormationShape } from '../formation/types.ts';
 import { RAD_PER_DEG } from '../math/angles.ts';
 import type { Drone } from './drone.ts';
+import { atSetpoint } from './tasks.ts';
 import { combineReplies } from './replies.ts';
 import {
   type Formation,
@@ -128,17 +129,41 @@ export function joinTask(drones: readonly Drone[]): FormationTask {
   });
 }
 
-/** A member leaves (and holds where it is); the others close up into the shape for one fewer. */
+/**
+ * A member leaves: it first climbs clear of the formation's plane (by the spacing, at least 1 m, so
+ * no new slot or straight path can meet it), then the others close up into the shape for one fewer.
+ */
 export function leaveTask(drone: Drone): FormationTask {
-  return motionJob((f, timeS) => {
-    f.remove(drone);
-    drone.holdHere();
+  const closeUp = motionJob((f, timeS) => {
     if (f.flyingMembers.length === 0) return 'no member left';
     const offsets = offsetsFor(f.shape, f.spacingM, f.flyingMembers.length);
     if (typeof offsets === 'string') return offsets;
     return reshapeMotion(f, offsets, timeS);
   });
+  let climbing = true;
+  let deadline = 0;
+  return {
+    start(f, ctx) {
+      f.remove(drone);
+      drone.holdHere();
+      drone.setpoint.targetZ += Math.max(1, f.spacingM);
+      deadline = ctx.timeS + LEAVE_CLIMB_TIMEOUT_S;
+      return undefined;
+    },
+    update(f, ctx) {
+      if (climbing) {
+        if (drone.phase === 'flying' && !atSetpoint(drone) && ctx.timeS < deadline) return undefined;
+        climbing = false;
+        if (f.flyingMembers.length === 0) return 'ok';
+        return closeUp.start(f, ctx);
+      }
+      return closeUp.update(f, ctx);
+    },
+  };
 }
+
+/** How long a leaving member may take to climb clear before the others close up anyway, s. */
+const LEAVE_CLIMB_TIMEOUT_S = 15;
 
 /** The formation task of a drone command addressed to a formation, or an error reason. */
 export function formationTaskFor(command: DroneCommand): FormationTask | string {

@@ -123,8 +123,11 @@ export class Simulation {
     this.formations = new FormationSet(scene.formations, this.byId);
     this.replyBook = new ReplyBook(() => this.timeS);
     this.host = new Host(this);
-    // A drone placed on an obstacle top rests there from the start.
-    for (const d of this.drones) if (d.onSurface) d.takeoffSurfaceM = this.surfaceBelow(d.x, d.y, d.z);
+    // A drone placed on a surface (the ground, an obstacle top) rests there from the start.
+    for (const d of this.drones) {
+      const surface = this.surfaceBelow(d.x, d.y, d.z);
+      if (d.z <= surface + 1e-3) d.placeOnSurface(surface);
+    }
   }
 
   /** Simulated time, s. */
@@ -338,9 +341,14 @@ export class Simulation {
           drone.phase = 'grounded';
         }
       }
-      if (drone.phase !== 'crashed' && !drone.onSurface) {
+      if (!drone.onSurface) {
         const obstacle = this.contacts.obstacleTouched(drone, i);
-        if (obstacle !== undefined) this.crash(drone, `hit obstacle '${obstacle.name ?? obstacle.kind}'`);
+        if (obstacle !== undefined) {
+          if (drone.phase !== 'crashed')
+            this.crash(drone, `hit obstacle '${obstacle.name ?? obstacle.kind}'`);
+          // Solid: a crashed drone falls down the side it hit, it does not coast into it.
+          drone.stopHorizontal();
+        }
       }
       if (drone.battery.empty && drone.phase === 'flying' && drone.active?.command.kind !== 'land') {
         this.emit('battery-empty', drone, 'landing by itself');
@@ -366,6 +374,8 @@ export class Simulation {
       if (a === undefined || b === undefined) continue;
       if (a.phase !== 'crashed') this.crash(a, `hit drone '${b.id}'`);
       if (b.phase !== 'crashed') this.crash(b, `hit drone '${a.id}'`);
+      a.stopHorizontal();
+      b.stopHorizontal();
     }
   }
 

@@ -57,6 +57,12 @@ function arrivedAt(drone: Drone, x: number, y: number, z: number): boolean {
   );
 }
 
+/** Whether a drone has arrived at its position setpoint (ARRIVAL tolerances). */
+export function atSetpoint(drone: Drone): boolean {
+  const sp = drone.setpoint;
+  return arrivedAt(drone, sp.targetX, sp.targetY, sp.targetZ);
+}
+
 function yawArrived(drone: Drone): boolean {
   const error = drone.setpoint.targetYawRad - drone.controller.yawUnwrappedRad;
   return Math.abs(error) < ARRIVAL.yawRad && Math.abs(drone.state[WZ] ?? 0) < ARRIVAL.yawRateRadPerS;
