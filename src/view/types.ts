@@ -1,0 +1,27 @@
+/**
+ * What the page asks of the 3D view. The view knows three.js and the snapshot layout; nothing of the
+ * page. World ENU (z up) in, three.js (y up) inside: the conversion lives in this folder only.
+ */
+import type { SceneInfo } from '../worker/protocol.ts';
+
+export type CameraMode = { readonly kind: 'auto' } | { readonly kind: 'orbit' } | { readonly kind: 'follow'; readonly droneId: string };
+
+export interface View {
+  /** Builds drones, obstacles and labels for a scene (replacing the last one). */
+  setScene(info: SceneInfo): void;
+  /**
+   * Draws a frame between two snapshots: `alpha` 0 = `previous`, 1 = `latest` (positions and
+   * attitudes interpolated). Both are snapshot arrays (see worker/snapshot.ts).
+   */
+  render(previous: Float64Array, latest: Float64Array, alpha: number, frameDtS: number): void;
+  setCameraMode(mode: CameraMode): void;
+  readonly cameraMode: CameraMode;
+  /** Projects a world ENU point to canvas pixels (for tests and labels); undefined when behind the camera. */
+  project(x: number, y: number, z: number): { readonly x: number; readonly y: number } | undefined;
+  /** Live particle count of the weather (for tests). */
+  readonly particleCount: number;
+  /** Frames drawn so far (for tests: frames advance). */
+  readonly frameCount: number;
+  resize(widthPx: number, heightPx: number): void;
+  dispose(): void;
+}

@@ -1,0 +1,56 @@
+/**
+ * Messages between the page (main thread) and the simulation worker. The main thread never steps
+ * physics: it sends commands and rate changes, and receives snapshots (transferred buffers), replies
+ * and events.
+ */
+import type { Reply, SimEvent } from '../core/sim/simulation.ts';
+import type { SceneProblem } from '../core/scene/scene.ts';
+import type { Obstacle } from '../core/world/types.ts';
+import type { FrameLayout } from '../core/vehicle/airframe.ts';
+
+/** What the view and the page need to know about a loaded scene (static for its lifetime). */
+export interface SceneInfo {
+  readonly name: string;
+  readonly description: string | undefined;
+  readonly physicsStepS: number;
+  readonly controlPeriodS: number;
+  readonly drones: readonly {
+    readonly id: string;
+    readonly airframe: string;
+    readonly armLengthM: number;
+    readonly propellerRadiusM: number;
+    readonly frame: FrameLayout;
+  }[];
+  readonly obstacles: readonly Obstacle[];
+  readonly formations: readonly { readonly id: string; readonly members: readonly string[] }[];
+}
+
+export type ToWorker =
+  /** Load a scene (JSON text); a bad scene never replaces a running one. */
+  | { readonly type: 'load'; readonly requestId: number; readonly sceneText: string }
+  /** One line of the command language. */
+  | { readonly type: 'command'; readonly requestId: number; readonly text: string }
+  /** Real-time factor: 0 pauses, 0.25–8, or Infinity for as fast as possible. */
+  | { readonly type: 'rate'; readonly factor: number }
+  /** While paused: advance one control period. */
+  | { readonly type: 'step' }
+  /** Reload the current scene from its start. */
+  | { readonly type: 'reset'; readonly requestId: number }
+  /** Hands a snapshot buffer back for reuse (no allocation per frame in steady state). */
+  | { readonly type: 'recycle'; readonly buffer: ArrayBuffer };
+
+export type FromWorker =
+  | { readonly type: 'loaded'; readonly requestId: number; readonly ok: true; readonly info: SceneInfo }
+  | {
+      readonly type: 'loaded';
+      readonly requestId: number;
+      readonly ok: false;
+      readonly problems: readonly SceneProblem[];
+    }
+  /** The answer to a `command` (one per command, in the core's order). */
+  | { readonly type: 'reply'; readonly requestId: number; readonly reply: Reply }
+  /** A snapshot: a Float64Array's buffer laid out as in snapshot.ts. */
+  | { readonly type: 'snapshot'; readonly buffer: ArrayBuffer }
+  | { readonly type: 'events'; readonly events: readonly SimEvent[] }
+  /** The worker hit an error it cannot recover from; the page offers a restart. */
+  | { readonly type: 'fatal'; readonly message: string };
