@@ -7,7 +7,7 @@ import type { DroneCommand } from '../commands/command.ts';
 import type { FormationShape } from '../formation/types.ts';
 import { RAD_PER_DEG } from '../math/angles.ts';
 import type { Drone } from './drone.ts';
-import { atSetpoint } from './tasks.ts';
+import { atSetpoint, MOVE_AXES } from './tasks.ts';
 import { combineReplies } from './replies.ts';
 import {
   type Formation,
@@ -18,15 +18,6 @@ import {
   referenceMotion,
   reshapeMotion,
 } from './formation.ts';
-
-const MOVE_AXES = {
-  forward: [1, 0, 0],
-  back: [-1, 0, 0],
-  left: [0, 1, 0],
-  right: [0, -1, 0],
-  up: [0, 0, 1],
-  down: [0, 0, -1],
-} as const;
 
 /** Sends `command` to the chosen members and answers when all have. */
 function broadcast(

@@ -108,7 +108,8 @@ function relative(xM: number, yM: number, zM: number): (drone: Drone) => [number
   };
 }
 
-const MOVE_AXES = {
+/** Unit body-frame directions (x forward, y left, z up) of the Tello move commands. */
+export const MOVE_AXES = {
   forward: [1, 0, 0],
   back: [-1, 0, 0],
   left: [0, 1, 0],
