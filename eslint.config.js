@@ -46,4 +46,62 @@ export default tseslint.config(
       ],
     },
   },
+  // One-way layers (README "Layout"): the rules match the import text, so they hold for `import type` too.
+  {
+    // The worker hosts a core Simulation: core and its own folder, nothing else (no packages).
+    files: ['src/worker/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            { regex: '^(?!\\.)', message: 'worker imports only src/core and src/worker (no packages)' },
+            {
+              regex: '(^|/)(app|view|node)(/|$)',
+              message: 'worker imports only src/core and src/worker',
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    // The view: three.js, gl-matrix, core types and the worker's message/snapshot contracts only.
+    files: ['src/view/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              regex: '^(?!\\.|three($|/)|gl-matrix($|/))',
+              message: 'view imports only three, gl-matrix, src/core, src/view and the worker contracts',
+            },
+            { regex: '(^|/)(app|node)(/|$)', message: 'view imports nothing from app or node' },
+            {
+              regex: '(^|/)worker/(?!(protocol|snapshot)\\.ts$)',
+              message: 'view imports only worker/protocol.ts and worker/snapshot.ts from the worker',
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    // Node hosts: core (and Node), never the browser layers.
+    files: ['src/node/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              regex: '(^|/)(app|view|worker)(/|$)',
+              message: 'node imports nothing from app, view or worker',
+            },
+          ],
+        },
+      ],
+    },
+  },
 );

@@ -27,6 +27,12 @@ export interface DroneState {
   /** ZYX Euler angles (REP-103), degrees. */
   readonly attitudeDeg: { readonly roll: number; readonly pitch: number; readonly yaw: number };
   readonly rotorRpm: readonly [number, number, number, number];
+  /** The raw attitude: unit quaternion (w, x, y, z), body FLU → world ENU. */
+  readonly quaternion: readonly [number, number, number, number];
+  /** Body rates p, q, r, rad/s. */
+  readonly bodyRatesRadPerS: readonly [number, number, number];
+  /** Rotor speeds, rad/s. */
+  readonly rotorRadPerS: readonly [number, number, number, number];
   readonly phase: FlightPhase;
   readonly batteryPercent: number;
   /** Height above the surface below, m. */
@@ -51,7 +57,9 @@ export interface SimulatorState {
   };
 }
 
-export type LoadResult = { readonly ok: true; readonly scene: SceneInfo } | { readonly ok: false; readonly problems: readonly SceneProblem[] };
+export type LoadResult =
+  | { readonly ok: true; readonly scene: SceneInfo }
+  | { readonly ok: false; readonly problems: readonly SceneProblem[] };
 
 export interface SimulatorEvents {
   /** A new snapshot arrived. */
@@ -62,6 +70,8 @@ export interface SimulatorEvents {
   event: SimEvent;
   /** A scene loaded. */
   loaded: SceneInfo;
+  /** A scene was refused (whoever asked: loadScene, the page, the iframe protocol); the running one goes on. */
+  loadFailed: { readonly problems: readonly SceneProblem[] };
   /** The worker died or threw; `restart()` recovers. */
   error: { readonly message: string };
 }

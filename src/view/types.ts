@@ -4,7 +4,10 @@
  */
 import type { SceneInfo } from '../worker/protocol.ts';
 
-export type CameraMode = { readonly kind: 'auto' } | { readonly kind: 'orbit' } | { readonly kind: 'follow'; readonly droneId: string };
+export type CameraMode =
+  | { readonly kind: 'auto' }
+  | { readonly kind: 'orbit' }
+  | { readonly kind: 'follow'; readonly droneId: string };
 
 export interface View {
   /** Builds drones, obstacles and labels for a scene (replacing the last one). */

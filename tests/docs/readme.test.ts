@@ -19,7 +19,7 @@ describe('README', () => {
     const block = /```sh\n([\s\S]*?)```/.exec(section)?.[1] ?? '';
     const commands = block.split('\n').filter((l) => l.trim() !== '');
     expect(commands).toHaveLength(2);
-    expect(commands[0]).toMatch(/^npm ci && npm run quadsim -- run scenes\/default\.json/);
+    expect(commands[0]).toBe('npm ci && npm start');
     expect(commands[1]).toBe('npm ci && npm test');
   });
 

@@ -1,0 +1,72 @@
+/**
+ * The standalone simulator page (index.html): the full UI on `#app`, exposed as `window.quadsim`.
+ * URL parameters: `?scene=<url>` loads a scene file (its problems are listed, the default keeps
+ * running), `?speed=<factor>` (0 paused, 0.25–8, `max` as fast as possible), and, when the page is
+ * embedded, `?allow=<origin>,<origin>` the hosts that may drive it over the iframe protocol.
+ */
+import type { Simulator } from './api.ts';
+import { allowedOriginsFromUrl, installIframeProtocol } from './iframe.ts';
+import { createSimulator } from './simulator.ts';
+
+declare global {
+  interface Window {
+    /** The page's simulator (the embedding API), for automation and the developer tools. */
+    quadsim?: Simulator;
+  }
+}
+
+/** `?speed=` as a real-time factor; undefined when absent or not a number. */
+function speedFromUrl(params: URLSearchParams): number | undefined {
+  const text = params.get('speed');
+  if (text === null || text.trim() === '') return undefined;
+  if (/^(max|inf|infinity|fast)$/i.test(text.trim())) return Number.POSITIVE_INFINITY;
+  const value = Number(text);
+  return Number.isNaN(value) ? undefined : value;
+}
+
+/** Lists scene problems in the UI's `#scene-errors` list, or in a banner when the page has none. */
+function showSceneProblems(lines: readonly string[]): void {
+  let list = document.getElementById('scene-errors');
+  if (list === null) {
+    list = document.createElement('ul');
+    list.id = 'scene-errors';
+    list.setAttribute('role', 'alert');
+    list.style.cssText =
+      'position:fixed;left:8px;bottom:8px;margin:0;padding:8px 8px 8px 24px;max-width:60ch;background:#fee;color:#900;font:12px monospace;z-index:10';
+    document.body.appendChild(list);
+  }
+  list.replaceChildren(
+    ...lines.map((line) => {
+      const item = document.createElement('li');
+      item.textContent = line;
+      return item;
+    }),
+  );
+  list.hidden = false;
+}
+
+async function loadSceneFromUrl(sim: Simulator, url: string): Promise<void> {
+  const where = new URL(url, window.location.href);
+  let text: string;
+  try {
+    const response = await fetch(where);
+    if (!response.ok) throw new Error(`HTTP ${response.status} ${response.statusText}`.trim());
+    text = await response.text();
+  } catch (e) {
+    showSceneProblems([`$: could not fetch ${where.href}: ${e instanceof Error ? e.message : String(e)}`]);
+    return;
+  }
+  // A refused scene's problems reach the UI's list through the simulator's `loadFailed` event.
+  await sim.loadScene(text);
+}
+
+const params = new URL(window.location.href).searchParams;
+const speed = speedFromUrl(params);
+const app = document.getElementById('app') ?? document.body;
+const sim = createSimulator(app, { ui: true, ...(speed === undefined ? {} : { speed }) });
+window.quadsim = sim;
+if (window.parent !== window) installIframeProtocol(sim, allowedOriginsFromUrl(window.location.href), window);
+const sceneUrl = params.get('scene');
+if (sceneUrl !== null && sceneUrl !== '') void loadSceneFromUrl(sim, sceneUrl);
+// The view benchmark (npm run bench:view) runs in the page itself.
+if (params.has('bench')) void import('./bench.ts');

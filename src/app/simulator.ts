@@ -1,0 +1,118 @@
+/**
+ * `createSimulator(element, options)`: the embeddable simulator (paper §4.1: the model runs apart from
+ * the view and the controller). It starts the simulation worker (the main thread never steps physics),
+ * a canvas with the three.js view drawn every animation frame between the last two snapshots, and,
+ * unless `ui: false`, the page UI (console, HUD, plots, controls) around it.
+ */
+import defaultScene from '../../scenes/default.json';
+import type { FromWorker } from '../worker/protocol.ts';
+import { createView } from '../view/index.ts';
+import type { Simulator, SimulatorEvents, SimulatorOptions, Unsubscribe } from './api.ts';
+import { mountUi } from './ui/mount.ts';
+import { WorkerClient, type WorkerPort } from './workerClient.ts';
+
+/** The default scene (scenes/default.json) as JSON text. */
+export const DEFAULT_SCENE_TEXT = JSON.stringify(defaultScene);
+
+/** Longest frame time handed to the view, s (a frame after a hidden tab does not jump the animations). */
+const MAX_FRAME_DT_S = 0.1;
+
+/** Starts the simulation worker and routes its messages and failures. */
+function spawnWorker(
+  onMessage: (message: FromWorker) => void,
+  onError: (message: string) => void,
+): WorkerPort {
+  const worker = new Worker(new URL('../worker/simWorker.ts', import.meta.url), { type: 'module' });
+  worker.onmessage = (event: MessageEvent<FromWorker>) => onMessage(event.data);
+  worker.onerror = (event: ErrorEvent) => {
+    onError(event.message === '' ? 'the simulation worker failed to start or crashed' : event.message);
+  };
+  worker.onmessageerror = () => onError('a message from the simulation worker could not be read');
+  return worker;
+}
+
+/**
+ * Creates a simulator inside `element` (which should have a size: the view fills it).
+ * @param options first scene (default scenes/default.json), `ui` (default true), initial speed (default 1)
+ */
+export function createSimulator(element: HTMLElement, options: SimulatorOptions = {}): Simulator {
+  const doc = element.ownerDocument;
+  const root = doc.createElement('div');
+  root.className = 'quadsim';
+  if (options.ui === false) root.style.cssText = 'position:relative;width:100%;height:100%;overflow:hidden';
+  element.appendChild(root);
+  const canvas = doc.createElement('canvas');
+  canvas.className = 'quadsim-canvas';
+  canvas.style.cssText = 'display:block;width:100%;height:100%;touch-action:none';
+  const view = createView(canvas);
+
+  const client = new WorkerClient(spawnWorker, {
+    defaultSceneText: DEFAULT_SCENE_TEXT,
+    ...(options.scene === undefined ? {} : { scene: options.scene }),
+    ...(options.speed === undefined ? {} : { speed: options.speed }),
+  });
+  client.on('loaded', (info) => view.setScene(info));
+
+  let rafId = 0;
+  let disposed = false;
+  let resizeObserver: ResizeObserver | undefined;
+
+  const simulator: Simulator = {
+    loadScene: (scene) => client.loadScene(scene),
+    command: (text) => client.command(text),
+    getState: () => client.getState(),
+    on<K extends keyof SimulatorEvents>(
+      event: K,
+      handler: (payload: SimulatorEvents[K]) => void,
+    ): Unsubscribe {
+      return client.on(event, handler);
+    },
+    setSpeed: (factor) => client.setSpeed(factor),
+    step: () => client.step(),
+    reset: () => client.reset(),
+    restart: () => client.restart(),
+    dispose: () => {
+      if (disposed) return;
+      disposed = true;
+      cancelAnimationFrame(rafId);
+      resizeObserver?.disconnect();
+      client.dispose();
+      ui?.dispose();
+      view.dispose();
+      root.remove();
+    },
+    view,
+  };
+
+  const ui = options.ui === false ? undefined : mountUi(root, simulator, view);
+  const host = ui?.viewHost ?? root;
+  host.appendChild(canvas);
+
+  const resize = (): void => view.resize(Math.max(1, host.clientWidth), Math.max(1, host.clientHeight));
+  resize();
+  if (typeof ResizeObserver !== 'undefined') {
+    resizeObserver = new ResizeObserver(resize);
+    resizeObserver.observe(host);
+  }
+
+  let lastFrameMs = performance.now();
+  let renderFailed = false;
+  const frame = (): void => {
+    rafId = requestAnimationFrame(frame);
+    const now = performance.now();
+    const dtS = Math.min(MAX_FRAME_DT_S, Math.max(0, (now - lastFrameMs) / 1000));
+    lastFrameMs = now;
+    const previous = client.previous;
+    const latest = client.latest;
+    if (previous === undefined || latest === undefined || client.scene === undefined) return;
+    try {
+      view.render(previous, latest, client.alpha(now), dtS);
+    } catch (e) {
+      // Logged once: a view that throws every frame would flood the console.
+      if (!renderFailed) console.error('quadsim: the view failed to render', e);
+      renderFailed = true;
+    }
+  };
+  rafId = requestAnimationFrame(frame);
+  return simulator;
+}

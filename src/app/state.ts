@@ -1,0 +1,90 @@
+/**
+ * Decodes a snapshot (worker/snapshot.ts) into the embedding API's `SimulatorState`: the same world
+ * ENU SI values, with attitude as ZYX Euler angles in degrees and rotor speeds in rpm for people.
+ * Decoding allocates (the state is plain readonly data), so the simulator does it on demand only.
+ */
+import { eulerFromQuaternion, type EulerZyx } from '../core/math/quaternion.ts';
+import type { SceneInfo } from '../worker/protocol.ts';
+import { D, droneOffset, FLIGHT_PHASES, H, WEATHER_KINDS } from '../worker/snapshot.ts';
+import type { DroneState, SimulatorState } from './api.ts';
+
+const RAD_TO_DEG = 180 / Math.PI;
+/** rad/s → revolutions per minute. */
+const RAD_PER_S_TO_RPM = 60 / (2 * Math.PI);
+
+const _euler: EulerZyx = { roll: 0, pitch: 0, yaw: 0 };
+
+/** The state before any snapshot has arrived. */
+export function emptyState(speed: number, scene: SceneInfo | undefined): SimulatorState {
+  return {
+    timeS: 0,
+    speed,
+    scene,
+    drones: [],
+    environment: {
+      temperatureC: Number.NaN,
+      pressureKPa: Number.NaN,
+      humidityPercent: Number.NaN,
+      densityKgPerM3: Number.NaN,
+      altitudeM: Number.NaN,
+      windSpeedMps: 0,
+      windFromDeg: 0,
+      weather: 'clear',
+      weatherIntensity: 0,
+    },
+  };
+}
+
+/**
+ * The state in `snapshot`. Drone ids come from `scene` (in record order); a record without a scene
+ * entry is named `#<index>`.
+ */
+export function decodeState(snapshot: Float64Array, scene: SceneInfo | undefined): SimulatorState {
+  const at = (i: number): number => snapshot[i] ?? 0;
+  const count = Math.max(0, Math.floor(at(H.droneCount)));
+  const drones: DroneState[] = [];
+  for (let i = 0; i < count; i++) {
+    const o = droneOffset(i);
+    if (o + D.distanceBelowM >= snapshot.length) break;
+    eulerFromQuaternion(snapshot, o + D.qw, _euler);
+    drones.push({
+      id: scene?.drones[i]?.id ?? `#${i}`,
+      position: [at(o + D.x), at(o + D.y), at(o + D.z)],
+      velocity: [at(o + D.vx), at(o + D.vy), at(o + D.vz)],
+      attitudeDeg: {
+        roll: _euler.roll * RAD_TO_DEG,
+        pitch: _euler.pitch * RAD_TO_DEG,
+        yaw: _euler.yaw * RAD_TO_DEG,
+      },
+      rotorRpm: [
+        at(o + D.w1) * RAD_PER_S_TO_RPM,
+        at(o + D.w2) * RAD_PER_S_TO_RPM,
+        at(o + D.w3) * RAD_PER_S_TO_RPM,
+        at(o + D.w4) * RAD_PER_S_TO_RPM,
+      ],
+      quaternion: [at(o + D.qw), at(o + D.qx), at(o + D.qy), at(o + D.qz)],
+      bodyRatesRadPerS: [at(o + D.p), at(o + D.q), at(o + D.r)],
+      rotorRadPerS: [at(o + D.w1), at(o + D.w2), at(o + D.w3), at(o + D.w4)],
+      phase: FLIGHT_PHASES[at(o + D.phase)] ?? 'grounded',
+      batteryPercent: at(o + D.batteryPercent),
+      heightAboveSurfaceM: at(o + D.distanceBelowM),
+    });
+  }
+  return {
+    timeS: at(H.timeS),
+    speed: snapshot[H.rate] ?? 0,
+    scene,
+    drones,
+    environment: {
+      temperatureC: at(H.temperatureC),
+      pressureKPa: at(H.pressureKPa),
+      humidityPercent: at(H.humidityPercent),
+      densityKgPerM3: at(H.densityKgPerM3),
+      altitudeM: at(H.altitudeM),
+      windSpeedMps: at(H.windSpeedMps),
+      windFromDeg: at(H.windFromDeg),
+      weather: WEATHER_KINDS[at(H.weatherKind)] ?? 'clear',
+      weatherIntensity: at(H.weatherIntensity),
+    },
+  };
+}

@@ -1,0 +1,133 @@
+/**
+ * The command console (paper §4.2): an input with history (↑/↓) and a log of commands, each with its
+ * reply beside it when it comes (`ok`, a value, or `error …` in red). Busy drones queue commands in
+ * the core, so the console just sends them. `help` and `clear` are handled here.
+ */
+import type { SimEvent } from '../../core/sim/simulation.ts';
+import type { Simulator } from '../api.ts';
+import { el, listen } from './dom.ts';
+import { helpText, replyTone } from './format.ts';
+import { CommandHistory } from './history.ts';
+
+/** Most log entries kept (the oldest are removed). */
+const MAX_ENTRIES = 400;
+
+/** The console part of the page. */
+export interface ConsoleUi {
+  readonly element: HTMLElement;
+  /** Sends a command (or handles `help`/`clear`) and logs it; `remember`: add to the ↑ history. */
+  submit(text: string, remember?: boolean): void;
+  /** Logs a core event (takeoff, touchdown, crash, battery-empty). */
+  logEvent(event: SimEvent): void;
+  dispose(): void;
+}
+
+/** Builds the console and wires it to `sim.command`. */
+export function mountConsole(doc: Document, sim: Simulator): ConsoleUi {
+  const history = new CommandHistory();
+  const log = el(doc, 'div', { id: 'console-log', class: 'qs-log', role: 'log', 'aria-live': 'polite' });
+  const input = el(doc, 'input', {
+    id: 'console-input',
+    class: 'qs-input',
+    type: 'text',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    placeholder: 'command — e.g. takeoff, up 100, alpha: cw 90, help',
+    'aria-label': 'command',
+  });
+  const form = el(
+    doc,
+    'form',
+    { class: 'qs-console-form' },
+    el(doc, 'span', { class: 'qs-prompt' }, '›'),
+    input,
+  );
+  const element = el(doc, 'section', { class: 'qs-console', 'aria-label': 'console' }, log, form);
+  let disposed = false;
+
+  const append = (entry: HTMLElement): void => {
+    const atBottom = log.scrollHeight - log.scrollTop - log.clientHeight < 24;
+    log.append(entry);
+    while (log.childElementCount > MAX_ENTRIES) log.firstElementChild?.remove();
+    if (atBottom) log.scrollTop = log.scrollHeight;
+  };
+
+  const entry = (command: string, reply: string, tone: string): HTMLElement => {
+    const replyEl = el(doc, 'span', { class: `reply ${tone}` }, reply);
+    const e = el(
+      doc,
+      'div',
+      { class: 'qs-entry', 'data-command': command },
+      el(doc, 'span', { class: 'cmd' }, command),
+      replyEl,
+    );
+    append(e);
+    return replyEl;
+  };
+
+  const setReply = (replyEl: HTMLElement, reply: string): void => {
+    replyEl.textContent = reply;
+    replyEl.className = `reply ${replyTone(reply)}`;
+  };
+
+  const submit = (raw: string, remember = true): void => {
+    const text = raw.trim();
+    if (text === '') return;
+    if (remember) history.push(text);
+    const word = text.toLowerCase();
+    if (word === 'help') {
+      entry(text, helpText(), 'help');
+      return;
+    }
+    if (word === 'clear') {
+      log.replaceChildren();
+      return;
+    }
+    const replyEl = entry(text, '…', 'pending');
+    sim.command(text).then(
+      (reply) => {
+        if (!disposed) setReply(replyEl, reply);
+      },
+      (e: unknown) => {
+        if (!disposed) setReply(replyEl, `error ${e instanceof Error ? e.message : String(e)}`);
+      },
+    );
+  };
+
+  const offs = [
+    listen(form, 'submit', (event) => {
+      event.preventDefault();
+      const text = input.value;
+      input.value = '';
+      submit(text);
+    }),
+    listen(input, 'keydown', (event) => {
+      if (event.key === 'ArrowUp') input.value = history.up(input.value);
+      else if (event.key === 'ArrowDown') input.value = history.down(input.value);
+      else if (event.key === 'Escape') input.value = '';
+      else return;
+      event.preventDefault();
+      input.setSelectionRange(input.value.length, input.value.length);
+    }),
+  ];
+
+  return {
+    element,
+    submit,
+    logEvent(event: SimEvent): void {
+      const detail = event.detail === '' ? '' : ` — ${event.detail}`;
+      append(
+        el(
+          doc,
+          'div',
+          { class: `qs-event qs-event-${event.kind}`, 'data-event': event.kind },
+          `${event.timeS.toFixed(2)} s  ${event.droneId}: ${event.kind}${detail}`,
+        ),
+      );
+    },
+    dispose(): void {
+      disposed = true;
+      for (const off of offs) off();
+    },
+  };
+}

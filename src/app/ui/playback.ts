@@ -1,0 +1,125 @@
+/** Play/pause, single step, speed, reset and the camera mode (the toolbar's right half). */
+import type { CameraMode } from '../../view/types.ts';
+import type { SimulatorState, Simulator } from '../api.ts';
+import { el, listen, select } from './dom.ts';
+import { parseSpeed, SPEEDS, speedLabel, speedValue } from './format.ts';
+
+/** How long a local change wins over snapshots that were already on their way, ms. */
+const LOCAL_CHANGE_GRACE_MS = 400;
+
+/** The playback part of the toolbar. */
+export interface PlaybackUi {
+  readonly element: HTMLElement;
+  /** Shows the running state of `state` (call at ≤ 10 Hz). */
+  sync(state: SimulatorState, cameraMode: CameraMode, nowMs: number): void;
+  dispose(): void;
+}
+
+/** Callbacks of the playback controls. */
+export interface PlaybackHandlers {
+  /** The camera selector changed. */
+  onCamera(kind: CameraMode['kind']): void;
+}
+
+/** Builds the playback controls for `sim`. */
+export function mountPlayback(doc: Document, sim: Simulator, handlers: PlaybackHandlers): PlaybackUi {
+  const initial = sim.getState().speed;
+  let running = initial !== 0;
+  let chosen = running ? initial : 1;
+  let localUntil = 0;
+  const play = el(
+    doc,
+    'button',
+    { id: 'play-pause', type: 'button', class: 'qs-primary' },
+    running ? 'Pause' : 'Play',
+  );
+  const step = el(
+    doc,
+    'button',
+    { id: 'step', type: 'button', title: 'pause, then advance one control period' },
+    'Step',
+  );
+  const speed = select(
+    doc,
+    { id: 'speed', 'aria-label': 'speed', title: 'real-time factor' },
+    SPEEDS.map((s) => [speedValue(s), speedLabel(s)] as const),
+    speedValue(chosen),
+  );
+  const reset = el(
+    doc,
+    'button',
+    { id: 'reset', type: 'button', title: 'reload the scene from its start' },
+    'Reset',
+  );
+  const camera = select(
+    doc,
+    { id: 'camera-mode', 'aria-label': 'camera' },
+    [
+      ['auto', 'auto-frame'],
+      ['orbit', 'orbit'],
+      ['follow', 'follow'],
+    ],
+    'auto',
+  );
+  const element = el(
+    doc,
+    'div',
+    { class: 'qs-group qs-playback' },
+    play,
+    step,
+    speed,
+    reset,
+    el(doc, 'span', { class: 'qs-label' }, 'camera'),
+    camera,
+  );
+
+  const show = (): void => {
+    play.textContent = running ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(!running));
+  };
+  const setRunning = (next: boolean): void => {
+    running = next;
+    localUntil = performance.now() + LOCAL_CHANGE_GRACE_MS;
+    sim.setSpeed(running ? chosen : 0);
+    show();
+  };
+  show();
+
+  const offs = [
+    listen(play, 'click', () => setRunning(!running)),
+    listen(step, 'click', () => {
+      if (running) setRunning(false);
+      sim.step();
+    }),
+    listen(speed, 'change', () => {
+      chosen = parseSpeed(speed.value) ?? 1;
+      localUntil = performance.now() + LOCAL_CHANGE_GRACE_MS;
+      if (running) sim.setSpeed(chosen);
+    }),
+    listen(reset, 'click', () => void sim.reset()),
+    listen(camera, 'change', () => {
+      const kind = camera.value;
+      if (kind === 'auto' || kind === 'orbit' || kind === 'follow') handlers.onCamera(kind);
+    }),
+  ];
+
+  return {
+    element,
+    sync(state: SimulatorState, cameraMode: CameraMode, nowMs: number): void {
+      if (camera.value !== cameraMode.kind && doc.activeElement !== camera) camera.value = cameraMode.kind;
+      if (nowMs < localUntil) return;
+      const isRunning = state.speed !== 0;
+      if (isRunning !== running) {
+        running = isRunning;
+        show();
+      }
+      if (isRunning && state.speed !== chosen && SPEEDS.includes(state.speed)) {
+        chosen = state.speed;
+        speed.value = speedValue(chosen);
+      }
+    },
+    dispose(): void {
+      for (const off of offs) off();
+    },
+  };
+}

@@ -1,0 +1,191 @@
+/**
+ * Headless Debian Chromium for the browser tests (WebGL2 on SwiftShader): a fresh profile per
+ * launch, screenshots under test-output/e2e/, and small page helpers.
+ *
+ * Functions passed to `page.evaluate` run in the page: they must not use anything from this module
+ * (they are serialised), hence the local `Window & { quadsim?: Simulator }` casts inside them.
+ */
+import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium, type BrowserContext, type Frame, type Locator, type Page } from 'playwright-core';
+import type { Simulator } from '../../src/app/api.ts';
+import { ROOT } from './dist.ts';
+
+export type QuadsimWindow = Window & { quadsim?: Simulator };
+
+export const CHROMIUM = process.env['QUADSIM_CHROMIUM'] ?? '/usr/bin/chromium';
+export const SHOTS = join(ROOT, 'test-output/e2e');
+
+export const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+
+export interface Browser {
+  readonly context: BrowserContext;
+  /** A new page; its console errors and uncaught exceptions are collected in `problems`. */
+  newPage(): Promise<Page>;
+  /** Console errors and page errors seen so far (for failure messages). */
+  readonly problems: string[];
+  close(): Promise<void>;
+}
+
+export async function launch(): Promise<Browser> {
+  const profile = mkdtempSync(join(tmpdir(), 'quadsim-e2e-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: CHROMIUM_ARGS,
+    viewport: { width: 1280, height: 800 },
+  });
+  const problems: string[] = [];
+  const watch = (page: Page): void => {
+    page.on('console', (message) => {
+      // Failed requests are reported with their URL below.
+      if (message.type() === 'error' && !message.text().startsWith('Failed to load resource')) {
+        problems.push(`console: ${message.text()}`);
+      }
+    });
+    page.on('response', (response) => {
+      if (response.status() >= 400) problems.push(`HTTP ${String(response.status())}: ${response.url()}`);
+    });
+    page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
+  };
+  context.on('page', watch);
+  return {
+    context,
+    problems,
+    newPage: () => context.newPage(),
+    close: async () => {
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/** Saves a full-page screenshot as test-output/e2e/<name>.png. */
+export async function shot(page: Page, name: string): Promise<void> {
+  mkdirSync(SHOTS, { recursive: true });
+  await page.screenshot({ path: join(SHOTS, `${name}.png`) });
+}
+
+/** The simulator's 3D canvas. */
+export function viewCanvas(page: Page | Frame): Locator {
+  return page.locator('canvas.quadsim-canvas').first();
+}
+
+/** Waits until `window.quadsim` has a scene and has drawn frames. */
+export async function waitForSimulator(page: Page | Frame, timeoutMs = 60_000): Promise<void> {
+  await page.waitForFunction(
+    () => {
+      const sim = (window as QuadsimWindow).quadsim;
+      return sim !== undefined && sim.getState().scene !== undefined && sim.view.frameCount > 0;
+    },
+    undefined,
+    { timeout: timeoutMs, polling: 100 },
+  );
+}
+
+export async function frameCount(page: Page | Frame): Promise<number> {
+  return page.evaluate(() => (window as QuadsimWindow).quadsim?.view.frameCount ?? -1);
+}
+
+/** Simulated time, s. */
+export async function simTime(page: Page | Frame): Promise<number> {
+  return page.evaluate(() => (window as QuadsimWindow).quadsim?.getState().timeS ?? -1);
+}
+
+/** The first drone's altitude (world z), m. */
+export async function altitude(page: Page | Frame, drone = 0): Promise<number> {
+  return page.evaluate(
+    (i) => (window as QuadsimWindow).quadsim?.getState().drones[i]?.position[2] ?? Number.NaN,
+    drone,
+  );
+}
+
+/** Polls `read` until `accept` holds or the time runs out; returns the last value. */
+export async function pollUntil<T>(
+  read: () => Promise<T>,
+  accept: (value: T) => boolean,
+  timeoutMs: number,
+  intervalMs = 100,
+): Promise<T> {
+  const deadline = Date.now() + timeoutMs;
+  let value = await read();
+  while (!accept(value) && Date.now() < deadline) {
+    await new Promise((r) => setTimeout(r, intervalMs));
+    value = await read();
+  }
+  return value;
+}
+
+export interface PixelStats {
+  readonly width: number;
+  readonly height: number;
+  /** Standard deviation of the luminance, 0–255. */
+  readonly lumaStdDev: number;
+  /** Distinct colours (quantised to 4 bits per channel). */
+  readonly colours: number;
+}
+
+/**
+ * Pixel statistics of what is on screen inside `target` (a screenshot, so the WebGL drawing buffer
+ * need not be preserved), decoded by the browser itself.
+ */
+export async function pixelStats(page: Page, target: Locator): Promise<PixelStats> {
+  const png = await target.screenshot();
+  return page.evaluate(async (base64) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${base64}`;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.naturalWidth;
+    canvas.height = image.naturalHeight;
+    const g = canvas.getContext('2d');
+    if (g === null) throw new Error('no 2d context');
+    g.drawImage(image, 0, 0);
+    const data = g.getImageData(0, 0, canvas.width, canvas.height).data;
+    let sum = 0;
+    let sumSq = 0;
+    const colours = new Set<number>();
+    const n = data.length / 4;
+    for (let i = 0; i < data.length; i += 4) {
+      const r = data[i] ?? 0;
+      const gr = data[i + 1] ?? 0;
+      const b = data[i + 2] ?? 0;
+      const y = 0.2126 * r + 0.7152 * gr + 0.0722 * b;
+      sum += y;
+      sumSq += y * y;
+      colours.add(((r >> 4) << 8) | ((gr >> 4) << 4) | (b >> 4));
+    }
+    const mean = sum / n;
+    return {
+      width: canvas.width,
+      height: canvas.height,
+      lumaStdDev: Math.sqrt(Math.max(0, sumSq / n - mean * mean)),
+      colours: colours.size,
+    };
+  }, png.toString('base64'));
+}
+
+/** Types a line into the console and presses Enter. */
+export async function typeCommand(page: Page, text: string): Promise<void> {
+  const input = page.locator('#console-input');
+  await input.fill(text);
+  await input.press('Enter');
+}
+
+/** The reply text shown in the console for the last entry of `command`, once answered (not `…`). */
+export async function consoleReply(page: Page, command: string, timeoutMs = 60_000): Promise<string> {
+  const reply = page.locator(`#console-log [data-command="${command}"]`).last().locator('.reply');
+  await reply.waitFor({ timeout: timeoutMs });
+  const read = async (): Promise<string> => ((await reply.textContent()) ?? '').trim();
+  return pollUntil(read, (text) => text !== '' && !text.endsWith('…'), timeoutMs);
+}
