@@ -56,7 +56,8 @@ export interface DroneModels {
   setDrones(drones: readonly DroneInfo[]): void;
   /**
    * Places drone `i` at `position` with attitude `attitude` (three coordinates), turns its rotors by
-   * `rotorRadPerS[k]·dtS` and tints it when crashed.
+   * `rotorRadPerS[k]·dtS` and tints it when crashed. `visualScale` (≥ 1) enlarges the model about its
+   * centre so it stays visible from far away (see index.ts).
    */
   place(
     i: number,
@@ -68,6 +69,7 @@ export interface DroneModels {
     w4: number,
     dtS: number,
     crashed: boolean,
+    visualScale: number,
   ): void;
   /** After placing: how many drones to draw this frame. */
   commit(count: number): void;
@@ -152,7 +154,7 @@ export function createDroneModels(scene: Scene, modelScale: number): DroneModels
       for (let k = 0; k < angles.length; k++) angles[k] = (k * 2.399) % (2 * Math.PI);
       tint = new Int8Array(drones.length).fill(-1);
     },
-    place(i, position, attitude, w1, w2, w3, w4, dtS, crashed) {
+    place(i, position, attitude, w1, w2, w3, w4, dtS, crashed, visualScale) {
       const fit = fits[i];
       if (
         fit === undefined ||
@@ -162,7 +164,7 @@ export function createDroneModels(scene: Scene, modelScale: number): DroneModels
         discs === undefined
       )
         return;
-      _m.compose(position, attitude, _s.set(1, 1, 1));
+      _m.compose(position, attitude, _s.set(visualScale, visualScale, visualScale));
       const a = fit.armM;
       bodies.setMatrixAt(i, _local.makeScale(a, a, a).premultiply(_m));
       _local.makeRotationZ(fit.crossYaw).scale(_s.set(a, a, a));

@@ -66,6 +66,11 @@ const _place = new Vector3();
 const _ndc = new Vector3();
 
 /** Creates the view on `canvas` (a WebGL2 context); call `render` once per animation frame. */
+/** Up to this camera distance drones are drawn at true size, m. */
+const TRUE_SIZE_DISTANCE_M = 10;
+/** The most a drone model is enlarged for visibility. */
+const MAX_DRONE_SCALE = 4;
+
 export function createView(canvas: HTMLCanvasElement, options: ViewOptions = {}): View {
   const renderer = new WebGLRenderer({
     canvas,
@@ -141,6 +146,9 @@ export function createView(canvas: HTMLCanvasElement, options: ViewOptions = {})
 
     _min.set(Infinity, Infinity, Infinity);
     _max.set(-Infinity, -Infinity, -Infinity);
+    // Drones are drawn at true size up close and enlarged (up to 4×) from afar, so a 0.45 m airframe
+    // framed from 30–40 m is still a drone, not a dot: at most the model grows, never the physics.
+    const droneScale = Math.min(MAX_DRONE_SCALE, Math.max(1, rig.distanceM / TRUE_SIZE_DISTANCE_M));
     for (let i = 0; i < n; i++) {
       const o = droneOffset(i);
       const x = lerp(prev[o + D.x], latest[o + D.x], a);
@@ -182,9 +190,10 @@ export function createView(canvas: HTMLCanvasElement, options: ViewOptions = {})
         latest[o + D.w4] ?? 0,
         dtSim,
         crashed,
+        droneScale,
       );
       trails.push(i, _pos, timeS);
-      _place.copy(_pos).setY(_pos.y + drones.radiusOf(i));
+      _place.copy(_pos).setY(_pos.y + drones.radiusOf(i) * droneScale);
       labels.place(i, _place);
       _min.min(_pos);
       _max.max(_pos);
