@@ -96,8 +96,14 @@ export default tseslint.config(
         {
           patterns: [
             {
-              regex: '(^|/)(app|view|worker)(/|$)',
-              message: 'node imports nothing from app, view or worker',
+              regex: '(^|/)(app|view)(/|$)',
+              message: 'node imports nothing from app or view',
+            },
+            {
+              // The worker's host-agnostic modules (message types, snapshot layout, the stepping loop)
+              // serve the Node server too; its Web Worker entry does not.
+              regex: '(^|/)worker/(?!(protocol|snapshot|pack|loop)\\.ts$)',
+              message: 'node may use only the worker protocol, snapshot, pack and loop modules',
             },
           ],
         },
