@@ -52,7 +52,7 @@ describe('quadsim run', () => {
     expect(lines).toHaveLength(3);
     expect(summary?.timeS).toBe(5);
     const rows = readFileSync(csv, 'utf8').trimEnd().split('\n');
-    expect(rows[0]).toBe('t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed');
+    expect(rows[0]).toBe('t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed,battery');
     // 5 s at 10 Hz, both ends included.
     expect(rows.slice(1).map((l) => l.split(',')[0])).toEqual(
       Array.from({ length: 51 }, (_, i) => (i / 10).toFixed(3)),

@@ -104,10 +104,10 @@ describe('script timing', () => {
 describe('telemetry rows', () => {
   it('have the exact header and come at the requested rate for every drone', () => {
     const r = run('three-drones', 'all: takeoff', { durationS: 2, rateHz: 25 });
-    expect(r.csv[0]).toBe('t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed');
+    expect(r.csv[0]).toBe('t,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed,battery');
     const rows = r.csv.slice(1).map((l) => l.split(','));
     expect(rows).toHaveLength(3 * 51); // t = 0, 0.04, …, 2.00 for each of three drones
-    expect(rows.every((cells) => cells.length === 23)).toBe(true);
+    expect(rows.every((cells) => cells.length === 24)).toBe(true);
     const times = [...new Set(rows.map((c) => c[0]))];
     expect(times).toEqual(Array.from({ length: 51 }, (_, i) => (i * 0.04).toFixed(3)));
     expect(rows.slice(0, 3).map((c) => c[1])).toEqual(['alpha', 'bravo', 'charlie']);

@@ -14,9 +14,9 @@ import { Float64Ring } from './ring.ts';
  */
 
 /** Columns of a drone sample after t and id: x … w4, crashed (20 + 1). */
-export const SAMPLE_SIZE = 21;
+export const SAMPLE_SIZE = 22;
 /** Sample slots. */
-export const S = { x: 0, vx: 3, qw: 6, roll: 10, p: 13, w1: 16, crashed: 20 } as const;
+export const S = { x: 0, vx: 3, qw: 6, roll: 10, p: 13, w1: 16, crashed: 20, battery: 21 } as const;
 
 const _euler = { roll: 0, pitch: 0, yaw: 0 };
 
@@ -37,6 +37,7 @@ export function writeSample(d: DroneState, out: Float64Array, offset: number): v
   for (let i = 0; i < 3; i++) out[offset + S.p + i] = d.bodyRatesRadPerS[i] ?? 0;
   for (let i = 0; i < 4; i++) out[offset + S.w1 + i] = d.rotorRadPerS[i] ?? 0;
   out[offset + S.crashed] = d.phase === 'crashed' ? 1 : 0;
+  out[offset + S.battery] = d.batteryPercent;
 }
 
 /** As core/sim/telemetry.ts: fixed decimals, never "-0.000…"; NaN for an unknown value. */
@@ -52,7 +53,7 @@ export interface RecorderOptions {
   readonly maxRateHz?: number;
   /** Longest history, simulated seconds; default 600 (10 min). */
   readonly maxSeconds?: number;
-  /** Most drone samples kept in all (memory bound: 21 float64s each); default 100 000 (≈ 17 MB). */
+  /** Most drone samples kept in all (memory bound: 22 float64s each); default 100 000 (≈ 17 MB). */
   readonly budgetSamples?: number;
 }
 
@@ -144,6 +145,7 @@ export class TelemetryRecorder {
     for (let c = 0; c < S.w1; c++) cells.push(fixed(data[base + c] ?? 0, 6));
     for (let c = S.w1; c < S.crashed; c++) cells.push(fixed(data[base + c] ?? 0, 3));
     cells.push(data[base + S.crashed] === 1 ? '1' : '0');
+    cells.push(fixed(data[base + S.battery] ?? 0, 3));
     return cells.join(',');
   }
 

@@ -1,12 +1,14 @@
 /**
  * Telemetry rows, one per drone per sample, as the CLI's CSV and the page's download write them:
  * SI units, world ENU position and velocity, attitude quaternion (w, x, y, z) body FLU → world ENU,
- * ZYX Euler angles per REP-103 (rad), body rates p, q, r (rad/s), rotor speeds (rad/s), crashed 0/1.
+ * ZYX Euler angles per REP-103 (rad), body rates p, q, r (rad/s), rotor speeds (rad/s), crashed 0/1,
+ * battery charge left (%).
  */
 import { PX, PY, PZ, QW, QX, QY, QZ, ROTOR0, VX, VY, VZ, WX, WY, WZ } from '../vehicle/state.ts';
 import type { Drone } from './drone.ts';
 
-export const TELEMETRY_HEADER = 't,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed';
+export const TELEMETRY_HEADER =
+  't,id,x,y,z,vx,vy,vz,qw,qx,qy,qz,roll,pitch,yaw,p,q,r,w1,w2,w3,w4,crashed,battery';
 
 /** Fixed decimals, never "-0.000…" (so identical states print identically). */
 function fixed(value: number, decimals: number): string {
@@ -27,5 +29,6 @@ export function telemetryRow(timeS: number, drone: Drone): string {
   for (const i of RATE_COLUMNS) cells.push(fixed(s[i] ?? 0, 6));
   for (let i = 0; i < 4; i++) cells.push(fixed(s[ROTOR0 + i] ?? 0, 3));
   cells.push(drone.phase === 'crashed' ? '1' : '0');
+  cells.push(fixed(drone.battery.percent, 3));
   return cells.join(',');
 }
