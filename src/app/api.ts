@@ -16,6 +16,13 @@ export interface SimulatorOptions {
   readonly ui?: boolean;
   /** Initial real-time factor; default 1. */
   readonly speed?: number;
+  /**
+   * Remote mode: attach to the simulation of a Node server (`quadsim serve`) at this WebSocket URL
+   * (`ws://host:port/ws`; `http(s):` and page-relative URLs are converted) instead of starting a
+   * worker. The page shows the server's scene; `scene` and `speed`, when given, are sent to the
+   * server after attaching (they change it for every browser watching).
+   */
+  readonly server?: string;
 }
 
 export interface DroneState {

@@ -1,7 +1,8 @@
 /**
  * The standalone simulator page (index.html): the full UI on `#app`, exposed as `window.quadsim`.
  * URL parameters: `?scene=<url>` loads a scene file (its problems are listed, the default keeps
- * running), `?speed=<factor>` (0 paused, 0.25–8, `max` as fast as possible), and, when the page is
+ * running), `?speed=<factor>` (0 paused, 0.25–8, `max` as fast as possible), `?server=ws://host:port/ws`
+ * (remote mode: the page shows and drives the simulation of a Node server), and, when the page is
  * embedded, `?allow=<origin>,<origin>` the hosts that may drive it over the iframe protocol.
  */
 import type { Simulator } from './api.ts';
@@ -63,7 +64,12 @@ async function loadSceneFromUrl(sim: Simulator, url: string): Promise<void> {
 const params = new URL(window.location.href).searchParams;
 const speed = speedFromUrl(params);
 const app = document.getElementById('app') ?? document.body;
-const sim = createSimulator(app, { ui: true, ...(speed === undefined ? {} : { speed }) });
+const server = params.get('server');
+const sim = createSimulator(app, {
+  ui: true,
+  ...(speed === undefined ? {} : { speed }),
+  ...(server === null || server === '' ? {} : { server }),
+});
 window.quadsim = sim;
 if (window.parent !== window) installIframeProtocol(sim, allowedOriginsFromUrl(window.location.href), window);
 const sceneUrl = params.get('scene');

@@ -10,6 +10,7 @@ import { createView } from '../view/index.ts';
 import type { Simulator, SimulatorEvents, SimulatorOptions, Unsubscribe } from './api.ts';
 import { mountUi } from './ui/mount.ts';
 import { WorkerClient, type WorkerPort } from './workerClient.ts';
+import { createRemoteClient, resolveServerUrl } from './remoteClient.ts';
 
 /** The default scene (scenes/default.json) as JSON text. */
 export const DEFAULT_SCENE_TEXT = JSON.stringify(defaultScene);
@@ -31,9 +32,27 @@ function spawnWorker(
   return worker;
 }
 
+/** The worker client, or in remote mode (`options.server`) one attached to the server's simulation. */
+function startClient(options: SimulatorOptions): WorkerClient {
+  const { scene, speed, server } = options;
+  if (server === undefined) {
+    return new WorkerClient(spawnWorker, {
+      defaultSceneText: DEFAULT_SCENE_TEXT,
+      ...(scene === undefined ? {} : { scene }),
+      ...(speed === undefined ? {} : { speed }),
+    });
+  }
+  const url = resolveServerUrl(server, typeof location === 'undefined' ? undefined : location.href);
+  const client = createRemoteClient(url, { defaultSceneText: DEFAULT_SCENE_TEXT });
+  if (scene !== undefined) void client.loadScene(scene);
+  if (speed !== undefined) client.setSpeed(speed);
+  return client;
+}
+
 /**
  * Creates a simulator inside `element` (which should have a size: the view fills it).
- * @param options first scene (default scenes/default.json), `ui` (default true), initial speed (default 1)
+ * @param options first scene (default scenes/default.json), `ui` (default true), initial speed (default 1),
+ *   `server` (remote mode: a Node server's simulation instead of a worker)
  */
 export function createSimulator(element: HTMLElement, options: SimulatorOptions = {}): Simulator {
   const doc = element.ownerDocument;
@@ -46,11 +65,7 @@ export function createSimulator(element: HTMLElement, options: SimulatorOptions 
   canvas.style.cssText = 'display:block;width:100%;height:100%;touch-action:none';
   const view = createView(canvas);
 
-  const client = new WorkerClient(spawnWorker, {
-    defaultSceneText: DEFAULT_SCENE_TEXT,
-    ...(options.scene === undefined ? {} : { scene: options.scene }),
-    ...(options.speed === undefined ? {} : { speed: options.speed }),
-  });
+  const client = startClient(options);
   client.on('loaded', (info) => view.setScene(info));
 
   let rafId = 0;

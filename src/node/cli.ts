@@ -1,6 +1,7 @@
 /**
  * `quadsim run <scene.json> [--script <file>] [--duration <s>] [--rate <Hz>] [--out <file.csv>] [--seed <n>]`
  * Exit 0 on success; 2 on bad arguments, a bad scene or a bad script (every problem on stderr, nothing run).
+ * `quadsim serve <scene.json> …`: the Tello SDK server (src/node/serve.ts).
  */
 import { createWriteStream, readFileSync, type WriteStream } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -39,6 +40,13 @@ function positive(
 }
 
 export async function main(argv: readonly string[]): Promise<number> {
+  if (argv[0] === 'serve') {
+    const [{ serveMain }, { attachServeView }] = await Promise.all([
+      import('./serve.ts'),
+      import('./remote/index.ts'),
+    ]);
+    return serveMain(argv.slice(1), (server, port) => attachServeView(server, port));
+  }
   let parsed;
   try {
     parsed = parseArgs({

@@ -37,6 +37,9 @@ export interface ControlSetpoint {
   velocityX: number;
   velocityY: number;
   velocityZ: number;
+  /** Horizontal acceleration feed-forward of a trajectory, world ENU, m/s² (position mode only). */
+  accelerationX: number;
+  accelerationY: number;
   yawRateRadPerS: number;
 }
 
@@ -52,6 +55,8 @@ export function createSetpoint(): ControlSetpoint {
     velocityX: 0,
     velocityY: 0,
     velocityZ: 0,
+    accelerationX: 0,
+    accelerationY: 0,
     yawRateRadPerS: 0,
   };
 }
@@ -190,8 +195,9 @@ export class CascadeController {
     vdz = clamp(vdz, -m.airframe.maxVerticalSpeedMps, m.airframe.maxVerticalSpeedMps);
 
     // Desired acceleration, rotated into the heading frame, to tilt (paper eq. 23, small angles §3.3.2).
-    const accelEast = this.velocityEast.update(vdx - vx);
-    const accelNorth = this.velocityNorth.update(vdy - vy);
+    const feedForward = sp.mode === 'position';
+    const accelEast = this.velocityEast.update(vdx - vx) + (feedForward ? sp.accelerationX : 0);
+    const accelNorth = this.velocityNorth.update(vdy - vy) + (feedForward ? sp.accelerationY : 0);
     const cy = Math.cos(e.yaw);
     const sy = Math.sin(e.yaw);
     const accelForward = cy * accelEast + sy * accelNorth;

@@ -50,6 +50,10 @@ const overrideFields = {
     description: 'Scale of the paper Table 1 rotor side thrust (1 = APC 10×4.7SF; 0 switches it off)',
   }),
   frame: oneOf(['x', 'plus'], 'Frame layout: "x" (default) or "plus" (+ frame, paper §2).'),
+  moveProfile: oneOf(
+    ['step', 'trajectory'],
+    'How moves fly: "step" (the paper: the setpoint jumps to the target) or "trajectory" (a Tello: the setpoint travels to it at the commanded speed).',
+  ),
   takeoffHeightM: positive('m', 20, 'Height above the surface that `takeoff` climbs to'),
   speedRangeCmPerS: z
     .tuple([speedCmPerS, speedCmPerS], {

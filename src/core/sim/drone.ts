@@ -134,6 +134,8 @@ export class Drone {
     sp.velocityX = 0;
     sp.velocityY = 0;
     sp.velocityZ = 0;
+    sp.accelerationX = 0;
+    sp.accelerationY = 0;
     sp.yawRateRadPerS = 0;
   }
 

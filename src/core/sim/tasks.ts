@@ -69,8 +69,24 @@ function yawArrived(drone: Drone): boolean {
 }
 
 /** Flies the setpoint to a world point at a speed and waits for arrival (all straight moves). */
+/** Acceleration limit of `trajectory` moves, m/s² (a Tello starts and stops briskly). */
+const TRAJECTORY_ACCELERATION_MPS2 = 2;
+/** How far ahead the trajectory's acceleration is fed forward, s (about 1 / Table 4's P_hω = 1.6 /s). */
+const ATTITUDE_LAG_S = 0.6;
+
+/**
+ * Flies to a world point at a speed and waits for arrival (all straight moves). With the airframe's
+ * `step` profile the setpoint jumps to the target (the paper); with `trajectory` it travels there on a
+ * smoothstep s(τ) = 3τ² − 2τ³ whose duration keeps its peak speed (1.5·L/T) within the commanded
+ * speed and its peak acceleration (6·L/T²) within TRAJECTORY_ACCELERATION_MPS2, its velocity fed
+ * forward to the cascade.
+ */
 function flyTo(target: (drone: Drone) => [number, number, number], speedCmPerS: number | undefined): Task {
   let deadline = 0;
+  const from: [number, number, number] = [0, 0, 0];
+  const to: [number, number, number] = [0, 0, 0];
+  let startS = 0;
+  let durationS = 0;
   return {
     start(drone, ctx) {
       const [x, y, z] = target(drone);
@@ -79,19 +95,56 @@ function flyTo(target: (drone: Drone) => [number, number, number], speedCmPerS: 
       const sp = drone.setpoint;
       const speedMps = (speedCmPerS ?? drone.speedCmPerS) / 100;
       const distance = Math.hypot(x - sp.targetX, y - sp.targetY, z - sp.targetZ);
+      from[0] = sp.targetX;
+      from[1] = sp.targetY;
+      from[2] = sp.targetZ;
+      to[0] = x;
+      to[1] = y;
+      to[2] = z;
+      startS = ctx.timeS;
+      durationS =
+        drone.airframe.moveProfile === 'trajectory'
+          ? Math.max((1.5 * distance) / speedMps, Math.sqrt((6 * distance) / TRAJECTORY_ACCELERATION_MPS2))
+          : 0;
       sp.mode = 'position';
-      sp.targetX = x;
-      sp.targetY = y;
-      sp.targetZ = z;
       sp.speedLimitMps = speedMps;
       sp.descentRateMps = 0;
       sp.velocityX = sp.velocityY = sp.velocityZ = 0;
+      sp.accelerationX = sp.accelerationY = 0;
+      if (durationS === 0) {
+        sp.targetX = x;
+        sp.targetY = y;
+        sp.targetZ = z;
+      }
       deadline =
-        ctx.timeS + (distance / Math.min(speedMps, 2.5)) * ARRIVAL.timeoutFactor + ARRIVAL.timeoutMarginS;
+        ctx.timeS +
+        durationS +
+        (distance / Math.min(speedMps, 2.5)) * ARRIVAL.timeoutFactor +
+        ARRIVAL.timeoutMarginS;
       return undefined;
     },
     update(drone, ctx) {
       const sp = drone.setpoint;
+      if (durationS > 0) {
+        const tau = Math.min(1, (ctx.timeS - startS) / durationS);
+        const s = tau * tau * (3 - 2 * tau);
+        const rate = tau < 1 ? (6 * tau * (1 - tau)) / durationS : 0; // ds/dt, 1/s
+        sp.targetX = from[0] + s * (to[0] - from[0]);
+        sp.targetY = from[1] + s * (to[1] - from[1]);
+        sp.targetZ = from[2] + s * (to[2] - from[2]);
+        sp.velocityX = rate * (to[0] - from[0]);
+        sp.velocityY = rate * (to[1] - from[1]);
+        sp.velocityZ = rate * (to[2] - from[2]);
+        // The acceleration is fed forward ahead of time by the attitude loop's lag (Table 4's angle loop,
+        // 1.6 /s: about 0.6 s), so the tilt it asks for is there when the trajectory needs it.
+        const lead = Math.min(1, tau + ATTITUDE_LAG_S / durationS);
+        const curvature = lead < 1 ? (6 - 12 * lead) / (durationS * durationS) : 0; // d²s/dt², 1/s²
+        sp.accelerationX = curvature * (to[0] - from[0]);
+        sp.accelerationY = curvature * (to[1] - from[1]);
+        // The feed-forward carries the drone; the position loop only trims (as for `curve`).
+        sp.speedLimitMps = Math.max(drone.speedMps, 1.5 * Math.hypot(sp.velocityX, sp.velocityY) + 0.5);
+        if (tau < 1) return ctx.timeS > deadline ? 'error Run timeout' : undefined;
+      }
       if (arrivedAt(drone, sp.targetX, sp.targetY, sp.targetZ) && yawArrived(drone)) return 'ok';
       return ctx.timeS > deadline ? 'error Run timeout' : undefined;
     },

@@ -5,6 +5,15 @@
 
 export type FrameLayout = 'x' | 'plus';
 
+/**
+ * How straight moves fly. `step`: the paper's way (§3.3.5) — the setpoint jumps to the target and the
+ * cascade's saturated position loop brings the drone there (its P_hv = 0.28 /s approach makes a 1 m
+ * move answer after about 10 s). `trajectory`: a Tello's way — the setpoint travels to the target
+ * along a smooth profile at the commanded speed, with its velocity fed forward, so a move takes about
+ * as long as distance/speed (a real Tello answers a 1 m move in 2–4 s; djitellopy gives up after 7 s).
+ */
+export type MoveProfile = 'step' | 'trajectory';
+
 export interface Airframe {
   /** Name of the source airframe. */
   readonly name: string;
@@ -38,6 +47,8 @@ export interface Airframe {
   readonly sideThrustScale: number;
   /** X (default) or + frame (paper §2). */
   readonly frame: FrameLayout;
+  /** How straight moves (`up`, `forward`, `go`, `goto`, …) fly: the paper's step or a Tello's trajectory. */
+  readonly moveProfile: MoveProfile;
   /** Height above the surface that `takeoff` climbs to, m (Tello: about 0.8 m). */
   readonly takeoffHeightM: number;
   /** Allowed range of the `speed` command, cm/s (Tello 10–100; Table 2's 10 m/s = 1000). */
@@ -82,6 +93,7 @@ export const APC_450_AIRFRAME: Airframe = {
   propellerRadiusM: 0.127,
   sideThrustScale: 1,
   frame: 'x',
+  moveProfile: 'step',
   takeoffHeightM: 0.8,
   speedRangeCmPerS: [10, 1000],
   defaultSpeedCmPerS: 1000,
@@ -117,6 +129,7 @@ export const TELLO_AIRFRAME: Airframe = {
   // H-force scales roughly with disc area × tip speed: (0.038/0.127)² × (hover tip speeds) ≈ 0.1.
   sideThrustScale: 0.1,
   frame: 'x',
+  moveProfile: 'trajectory',
   takeoffHeightM: 0.8,
   speedRangeCmPerS: [10, 100],
   defaultSpeedCmPerS: 100,

@@ -1,0 +1,21 @@
+/**
+ * The remote view for `quadsim serve`: a Node-hosted simulation loop and the HTTP/WebSocket server
+ * the browser page attaches to with `?server=ws://host:port/ws`.
+ */
+export { NodeLoop, type AttachState, type LoadAnswer, type RemoteLoop } from './nodeLoop.ts';
+export {
+  attachRemote,
+  startRemoteServer,
+  WS_PATH,
+  type RemoteAttachment,
+  type RemoteOptions,
+  type RemoteServer,
+  type RemoteServerOptions,
+} from './httpServer.ts';
+export {
+  attachServeView,
+  DEFAULT_DIST_DIR,
+  SteppedRemoteLoop,
+  type ServeViewOptions,
+  type SteppedSimulation,
+} from './serveView.ts';

@@ -1,0 +1,149 @@
+/**
+ * The remote view of `quadsim serve`: adapts the serve command's running server (a Simulation it
+ * steps in real time itself, src/node/serve.ts) to the remote server's loop role, and starts the
+ * HTTP/WebSocket server on `--http <port>`. Commands from the page go through the server's `submit`
+ * (so the Tello bridge and the page share one reply book); snapshots (at most ~60 a second) and events
+ * come from its ticks. The page cannot replace the scene, reset it, pause it or change its rate there:
+ * Tello clients fly in real time against drones bound to addresses, so `load` and `reset` are refused
+ * with a problem and `rate`/`step` are ignored.
+ */
+import { existsSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { Reply, SimEvent, Simulation } from '../../core/sim/simulation.ts';
+import { packSnapshot, sceneInfo } from '../../worker/pack.ts';
+import type { FromWorker, SceneInfo, ToWorker } from '../../worker/protocol.ts';
+import { snapshotLength } from '../../worker/snapshot.ts';
+import { startRemoteServer } from './httpServer.ts';
+import type { Answer, AttachState, Listener, RemoteLoop } from './nodeLoop.ts';
+
+/** The built page, relative to this file. */
+export const DEFAULT_DIST_DIR = resolve(dirname(fileURLToPath(import.meta.url)), '../../../dist');
+/** Least wall time between two snapshots, ms (as the worker: at most ~64 a second). */
+const SNAPSHOT_GAP_MS = 1000 / 60 - 1;
+
+/** What the view needs of serve's RunningServer (structural, so either side may grow). */
+export interface SteppedSimulation {
+  readonly simulation: Simulation;
+  submit(line: string): Promise<Reply>;
+  onTick(cb: (tick: { readonly events: readonly SimEvent[] }) => void): () => void;
+}
+
+/** The remote loop role over a simulation someone else steps. */
+export class SteppedRemoteLoop implements RemoteLoop {
+  private readonly listeners = new Set<Listener>();
+  private readonly info: SceneInfo;
+  private snapshot: ArrayBuffer | undefined;
+  private lastSnapshotMs = Number.NEGATIVE_INFINITY;
+  private readonly unsubscribe: () => void;
+  private stopped = false;
+
+  constructor(private readonly server: SteppedSimulation) {
+    this.info = sceneInfo(server.simulation);
+    this.takeSnapshot();
+    this.unsubscribe = server.onTick((tick) => {
+      if (tick.events.length > 0) this.broadcast({ type: 'events', events: [...tick.events] });
+      const now = performance.now();
+      if (now - this.lastSnapshotMs >= SNAPSHOT_GAP_MS) this.broadcast(this.takeSnapshot(now));
+    });
+  }
+
+  send(message: ToWorker, answer?: Answer): void {
+    switch (message.type) {
+      case 'command': {
+        const requestId = message.requestId;
+        void this.server.submit(message.text).then((reply) => {
+          if (!this.stopped) answer?.({ type: 'reply', requestId, reply });
+        });
+        return;
+      }
+      case 'load':
+      case 'reset': {
+        const why = 'quadsim serve runs a fixed scene in real time: restart the server to change it';
+        answer?.({
+          type: 'loaded',
+          requestId: message.requestId,
+          ok: false,
+          problems: [{ path: '$', message: why }],
+        });
+        return;
+      }
+      default:
+        // rate, step, recycle: the server's clock is the wall clock.
+        return;
+    }
+  }
+
+  subscribe(listener: Listener): () => void {
+    this.listeners.add(listener);
+    return () => {
+      this.listeners.delete(listener);
+    };
+  }
+
+  attachState(): AttachState {
+    return { info: this.info, snapshot: this.snapshot, fatal: undefined };
+  }
+
+  /** Stops watching the server's ticks. */
+  stop(): void {
+    this.stopped = true;
+    this.unsubscribe();
+    this.listeners.clear();
+  }
+
+  private takeSnapshot(now = performance.now()): FromWorker {
+    const sim = this.server.simulation;
+    const buffer = new ArrayBuffer(snapshotLength(sim.drones.length) * Float64Array.BYTES_PER_ELEMENT);
+    packSnapshot(sim, 1, new Float64Array(buffer));
+    this.snapshot = buffer;
+    this.lastSnapshotMs = now;
+    return { type: 'snapshot', buffer };
+  }
+
+  private broadcast(message: FromWorker): void {
+    for (const listener of this.listeners) {
+      try {
+        listener(message, undefined);
+      } catch (e) {
+        console.error('quadsim: a remote listener threw', e);
+      }
+    }
+  }
+}
+
+export interface ServeViewOptions {
+  /** Address to listen on; default 127.0.0.1. */
+  readonly host?: string;
+  /** The built page; default the repository's dist/. */
+  readonly distDir?: string;
+}
+
+/**
+ * serve's `HttpAttachment`: the page and its WebSocket for `server` on `port` (0: a free one).
+ * Resolves with the page's remote-mode URL; rejects when dist/ has not been built or the port is taken.
+ */
+export async function attachServeView(
+  server: SteppedSimulation,
+  port: number,
+  options: ServeViewOptions = {},
+): Promise<{ readonly url: string; close(): Promise<void> }> {
+  const distDir = options.distDir ?? DEFAULT_DIST_DIR;
+  if (!existsSync(join(distDir, 'index.html'))) {
+    throw new Error(`${join(distDir, 'index.html')} is missing: run npm run build first`);
+  }
+  const loop = new SteppedRemoteLoop(server);
+  try {
+    const http = await startRemoteServer({ port, host: options.host ?? '127.0.0.1', distDir, loop });
+    return {
+      url: http.pageUrl,
+      close: async () => {
+        loop.stop();
+        await http.close();
+      },
+    };
+  } catch (e) {
+    loop.stop();
+    throw e;
+  }
+}

@@ -1,0 +1,342 @@
+/**
+ * `quadsim serve`: a scene run in real time in Node with a Tello SDK 2.0 endpoint per drone
+ * (src/node/tello). The core is stepped by the host clock with a fixed-step accumulator; the state
+ * lines go out at 10 Hz on a schedule of their own that does not drift. `startServer` is the
+ * programmatic entry (tests, the benchmark, the remote view that attaches to the same simulation).
+ */
+import { createSocket, type Socket } from 'node:dgram';
+import { readFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { parseSceneText, formatSceneProblems } from '../core/scene/index.ts';
+import type { Scene } from '../core/scene/index.ts';
+import { Simulation, type Reply, type SimEvent } from '../core/sim/simulation.ts';
+import { parseAddressOptions, resolveAddresses } from './tello/addresses.ts';
+import { TelloEndpoint, type BridgeHost } from './tello/endpoint.ts';
+
+/** The Tello defaults of `startServer` and `quadsim serve`. */
+export const TELLO_DEFAULTS = {
+  port: 8889,
+  statePort: 8890,
+  idleLandS: 15,
+  stateRateHz: 10,
+} as const;
+
+/** The settings a server runs with (its options with the defaults filled in). */
+export interface ServerSettings {
+  readonly port: number;
+  readonly statePort: number;
+  readonly idleLandS: number;
+  readonly stateRateHz: number;
+}
+
+/** Options of `startServer`. */
+export interface ServerOptions {
+  /** The scene: its JSON text or an already parsed scene. */
+  readonly scene: string | Scene;
+  /** Per drone id, the address its endpoint binds; see `resolveAddresses` for the defaults. */
+  readonly addresses?: Readonly<Record<string, string>>;
+  /** UDP port of every drone's command socket (Tello: 8889; 0 = an ephemeral port per drone). */
+  readonly port?: number;
+  /** UDP port the state line is sent to on each client's address (Tello: 8890). */
+  readonly statePort?: number;
+  /** Simulated seconds without a command after which a flying drone lands by itself (Tello: 15). */
+  readonly idleLandS?: number;
+  /** State lines per second per client (Tello: 10). */
+  readonly stateRateHz?: number;
+  /** Overrides the scene's seed. */
+  readonly seed?: number;
+}
+
+/** Where one drone listens. */
+export interface Endpoint {
+  readonly droneId: string;
+  readonly address: string;
+  readonly port: number;
+}
+
+/** What one tick of the real-time loop produced (for hosts that watch the simulation). */
+export interface TickInfo {
+  readonly timeS: number;
+  /** Every reply since the last tick, whoever submitted the command. */
+  readonly replies: readonly Reply[];
+  readonly events: readonly SimEvent[];
+}
+
+/** A running server. */
+export interface RunningServer {
+  readonly endpoints: readonly Endpoint[];
+  readonly settings: ServerSettings;
+  /** The simulation the server steps (read it freely; submit commands through `submit`). */
+  readonly simulation: Simulation;
+  /** Submits a command line of the command language; resolves with its reply when it comes. */
+  submit(line: string): Promise<Reply>;
+  /** Calls `cb` after every tick of the loop; returns a function that unsubscribes. */
+  onTick(cb: (tick: TickInfo) => void): () => void;
+  /** Simulated time dropped because stepping fell behind the wall clock, s. */
+  readonly droppedSeconds: number;
+  /** Stops the loop and closes every socket (pending commands get no answer). */
+  close(): Promise<void>;
+}
+
+/** Wall time between two ticks of the loop, ms. */
+const TICK_MS = 4;
+/** Most wall time one tick catches up, ms; beyond it simulated time is dropped (a stalled host). */
+const MAX_CATCH_UP_MS = 250;
+
+function bind(address: string, port: number): Promise<Socket> {
+  const socket = createSocket({ type: address.includes(':') ? 'udp6' : 'udp4' });
+  return new Promise((resolve, reject) => {
+    const onError = (e: Error): void => {
+      socket.close();
+      reject(new Error(`cannot bind udp ${address}:${String(port)}: ${e.message}`));
+    };
+    socket.once('error', onError);
+    socket.bind(port, address, () => {
+      socket.off('error', onError);
+      socket.on('error', () => undefined);
+      resolve(socket);
+    });
+  });
+}
+
+/** Starts the simulation in real time and binds every drone's endpoint; rejects with every problem. */
+export async function startServer(options: ServerOptions): Promise<RunningServer> {
+  let scene: Scene;
+  if (typeof options.scene === 'string') {
+    const parsed = parseSceneText(options.scene);
+    if (!parsed.ok) throw new Error(formatSceneProblems(parsed.error));
+    scene = parsed.value;
+  } else scene = options.scene;
+  const sim = new Simulation(scene, options.seed === undefined ? {} : { seed: options.seed });
+  const addresses = resolveAddresses(
+    sim.drones.map((d) => d.id),
+    options.addresses ?? {},
+  );
+  if (!addresses.ok) throw new Error(addresses.error.join('\n'));
+
+  const waiting = new Map<number, (reply: Reply) => void>();
+  let tickReplies: Reply[] = [];
+  const drain = (): void => {
+    for (const reply of sim.takeReplies()) {
+      tickReplies.push(reply);
+      const cb = waiting.get(reply.ticket);
+      if (cb === undefined) continue;
+      waiting.delete(reply.ticket);
+      cb(reply);
+    }
+  };
+  const submitLine = (line: string, onReply: (reply: Reply) => void): void => {
+    waiting.set(sim.submit(line), onReply);
+    drain();
+  };
+  const host: BridgeHost = {
+    simulation: sim,
+    submitLine: (line, onReply) => submitLine(line, (r) => onReply(r.reply)),
+  };
+
+  const sockets: Socket[] = [];
+  const endpoints: TelloEndpoint[] = [];
+  const listed: Endpoint[] = [];
+  const settings: ServerSettings = {
+    port: options.port ?? TELLO_DEFAULTS.port,
+    statePort: options.statePort ?? TELLO_DEFAULTS.statePort,
+    idleLandS: options.idleLandS ?? TELLO_DEFAULTS.idleLandS,
+    stateRateHz: options.stateRateHz ?? TELLO_DEFAULTS.stateRateHz,
+  };
+  const endpointOptions = { statePort: settings.statePort, idleLandS: settings.idleLandS };
+  try {
+    for (const drone of sim.drones) {
+      const address = addresses.value.get(drone.id) ?? '127.0.0.1';
+      const socket = await bind(address, settings.port);
+      sockets.push(socket);
+      endpoints.push(new TelloEndpoint(drone, socket, host, endpointOptions));
+      listed.push({ droneId: drone.id, address, port: socket.address().port });
+    }
+  } catch (e) {
+    await Promise.all(sockets.map((s) => new Promise<void>((r) => s.close(() => r()))));
+    throw e;
+  }
+
+  const listeners = new Set<(tick: TickInfo) => void>();
+  const statePeriodMs = 1000 / settings.stateRateHz;
+  const startMs = performance.now();
+  let stepsDone = 0;
+  let droppedSteps = 0;
+  let nextStateMs = startMs + statePeriodMs;
+  let timer: NodeJS.Timeout | undefined;
+  let closed = false;
+
+  const tick = (): void => {
+    const now = performance.now();
+    const due = Math.floor((now - startMs) / 1000 / sim.physicsStepS) - droppedSteps;
+    let steps = due - stepsDone;
+    const maxSteps = Math.ceil(MAX_CATCH_UP_MS / 1000 / sim.physicsStepS);
+    if (steps > maxSteps) {
+      droppedSteps += steps - maxSteps;
+      steps = maxSteps;
+    }
+    const perControl = Math.max(1, Math.round(sim.controlPeriodS / sim.physicsStepS));
+    for (let i = 0; i < steps; i++) {
+      sim.step();
+      stepsDone++;
+      // Answers go out as soon as the control period that produced them ends.
+      if (stepsDone % perControl === 0) {
+        drain();
+        for (const e of endpoints) e.tick();
+      }
+    }
+    drain();
+    if (now >= nextStateMs) {
+      for (const e of endpoints) e.sendState();
+      nextStateMs += statePeriodMs;
+      if (now - nextStateMs > 1000) nextStateMs = now + statePeriodMs;
+    }
+    const info: TickInfo = { timeS: sim.timeS, replies: tickReplies, events: sim.takeEvents() };
+    tickReplies = [];
+    for (const cb of listeners) {
+      try {
+        cb(info);
+      } catch {
+        // A watcher's failure is its own; the loop goes on.
+      }
+    }
+    if (!closed) {
+      const nextMs = Math.min(nextStateMs, performance.now() + TICK_MS);
+      timer = setTimeout(tick, Math.max(0, nextMs - performance.now()));
+    }
+  };
+  timer = setTimeout(tick, TICK_MS);
+
+  return {
+    endpoints: listed,
+    settings,
+    simulation: sim,
+    submit: (line) => new Promise<Reply>((resolve) => submitLine(line, resolve)),
+    onTick(cb) {
+      listeners.add(cb);
+      return () => listeners.delete(cb);
+    },
+    get droppedSeconds() {
+      return droppedSteps * sim.physicsStepS;
+    },
+    async close() {
+      if (closed) return;
+      closed = true;
+      if (timer !== undefined) clearTimeout(timer);
+      await Promise.all(sockets.map((s) => new Promise<void>((r) => s.close(() => r()))));
+    },
+  };
+}
+
+const SERVE_USAGE =
+  'usage: quadsim serve <scene.json> [--address <drone>=<ip> ...] [--port 8889] [--state-port 8890] [--idle-land <s>] [--seed <n>] [--http <port>]';
+
+/** Attaches an HTTP/WebSocket server to a running server (the remote view); returns how to close it. */
+export type HttpAttachment = (
+  server: RunningServer,
+  port: number,
+) => Promise<{ readonly url: string; close(): Promise<void> }>;
+
+function port(name: string, text: string | undefined, fallback: number, problems: string[]): number {
+  if (text === undefined) return fallback;
+  const n = Number(text);
+  if (text.trim() === '' || !Number.isInteger(n) || n < 0 || n > 65535) {
+    problems.push(`--${name}: expected a port 0-65535, got '${text}'`);
+    return fallback;
+  }
+  return n;
+}
+
+/**
+ * `quadsim serve …`: starts the server, prints one line per endpoint (`alpha: udp 127.0.0.1:8889`),
+ * runs until SIGINT or SIGTERM, then closes everything. Exit 0, or 2 on bad arguments, a bad scene
+ * or an address that cannot be bound (every problem on stderr).
+ */
+export async function serveMain(argv: readonly string[], attachHttp?: HttpAttachment): Promise<number> {
+  const fail = (problems: readonly string[]): number => {
+    for (const p of problems) process.stderr.write(`${p}\n`);
+    return 2;
+  };
+  let parsed;
+  try {
+    parsed = parseArgs({
+      args: [...argv],
+      allowPositionals: true,
+      options: {
+        address: { type: 'string', multiple: true },
+        port: { type: 'string' },
+        'state-port': { type: 'string' },
+        'idle-land': { type: 'string' },
+        seed: { type: 'string' },
+        http: { type: 'string' },
+        help: { type: 'boolean', short: 'h' },
+      },
+    });
+  } catch (e) {
+    return fail([e instanceof Error ? e.message : String(e), SERVE_USAGE]);
+  }
+  const { values, positionals } = parsed;
+  if (values.help === true) {
+    process.stdout.write(`${SERVE_USAGE}\n`);
+    return 0;
+  }
+  const [scenePath, ...extra] = positionals;
+  if (scenePath === undefined || extra.length > 0) return fail([SERVE_USAGE]);
+  const problems: string[] = [];
+  const commandPort = port('port', values.port, 8889, problems);
+  const statePort = port('state-port', values['state-port'], 8890, problems);
+  const httpPort = values.http === undefined ? undefined : port('http', values.http, 0, problems);
+  if (httpPort !== undefined && attachHttp === undefined)
+    problems.push('--http: the remote view is not part of this build');
+  const idle = values['idle-land'] === undefined ? TELLO_DEFAULTS.idleLandS : Number(values['idle-land']);
+  if (!(idle > 0) || !Number.isFinite(idle))
+    problems.push(`--idle-land: expected seconds > 0, got '${values['idle-land'] ?? ''}'`);
+  const seed = values.seed === undefined ? undefined : Number(values.seed);
+  if (seed !== undefined && (!Number.isInteger(seed) || seed < 0))
+    problems.push(`--seed: expected an integer >= 0, got '${values.seed ?? ''}'`);
+  const addresses = parseAddressOptions(values.address ?? []);
+  if (!addresses.ok) problems.push(...addresses.error);
+  let sceneText = '';
+  try {
+    sceneText = readFileSync(scenePath, 'utf8');
+  } catch (e) {
+    problems.push(`scene: cannot read ${scenePath}: ${e instanceof Error ? e.message : String(e)}`);
+  }
+  if (problems.length > 0 || !addresses.ok) return fail(problems);
+
+  let server: RunningServer;
+  try {
+    server = await startServer({
+      scene: sceneText,
+      addresses: addresses.value,
+      port: commandPort,
+      statePort,
+      idleLandS: idle,
+      ...(seed === undefined ? {} : { seed }),
+    });
+  } catch (e) {
+    return fail([e instanceof Error ? e.message : String(e)]);
+  }
+  let http: { readonly url: string; close(): Promise<void> } | undefined;
+  if (httpPort !== undefined && attachHttp !== undefined) {
+    try {
+      http = await attachHttp(server, httpPort);
+    } catch (e) {
+      await server.close();
+      return fail([`--http: ${e instanceof Error ? e.message : String(e)}`]);
+    }
+  }
+  for (const e of server.endpoints)
+    process.stdout.write(
+      `${e.droneId}: udp ${e.address}:${String(e.port)} (state to the client's port ${String(statePort)})\n`,
+    );
+  if (http !== undefined) process.stdout.write(`view: ${http.url}\n`);
+  await new Promise<void>((resolve) => {
+    process.once('SIGINT', resolve);
+    process.once('SIGTERM', resolve);
+  });
+  await http?.close();
+  await server.close();
+  process.stdout.write('stopped\n');
+  return 0;
+}

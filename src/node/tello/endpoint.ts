@@ -1,0 +1,192 @@
+/**
+ * One simulated Tello on the wire: a UDP socket on the drone's address that takes SDK 2.0 commands,
+ * answers each sender from that socket, and streams the state line to every client that sent
+ * `command`. The bridge enforces what a Tello client relies on and the core's queue does not:
+ * one command at a time (a second one while the first runs is refused, never queued), exactly one
+ * datagram per answered command and none for `rc`, no late answer for a command `stop` or `emergency`
+ * interrupted, and landing by itself after a while without commands.
+ */
+import type { RemoteInfo, Socket } from 'node:dgram';
+import { isEnvironmentCommand, isFormationCommand } from '../../core/commands/command.ts';
+import { parseCommandLine } from '../../core/commands/parse.ts';
+import type { Drone } from '../../core/sim/drone.ts';
+import { readValue } from '../../core/sim/readings.ts';
+import type { Simulation } from '../../core/sim/simulation.ts';
+import { attitudeAnswer, stateLine } from './state.ts';
+import { decodeDatagram, toWireText } from './text.ts';
+
+/** What an endpoint needs from the server that runs the simulation. */
+export interface BridgeHost {
+  readonly simulation: Simulation;
+  /** Submits a line to the simulation; `onReply` gets its answer (possibly before this returns). */
+  submitLine(line: string, onReply: (reply: string) => void): void;
+}
+
+export interface EndpointOptions {
+  /** UDP port the state line goes to on each client's address (Tello: 8890). */
+  readonly statePort: number;
+  /** Seconds of simulated time without a command after which a flying drone lands (Tello: 15). */
+  readonly idleLandS: number;
+}
+
+/** A command the drone is carrying out for a client (or for itself: the auto-landing). */
+interface Job {
+  readonly to: RemoteInfo | undefined;
+  readonly what: string;
+}
+
+/** Most clients that receive the state line at once (each `command` sender's address). */
+const MAX_STATE_TARGETS = 8;
+
+/** The start of the error when a second command arrives while one runs. */
+const BUSY_PREFIX = 'error busy:';
+
+/** One drone's Tello SDK endpoint. */
+export class TelloEndpoint {
+  private job: Job | undefined;
+  private lastCommandS = 0;
+  /** Auto-landing is armed by the first command over UDP (a drone flown only from elsewhere keeps flying). */
+  private armed = false;
+  private readonly stateTargets = new Set<string>();
+  private readonly powerOnYawRad: number;
+  /** Datagrams received and refused before parsing (for the curious and the tests). */
+  rejected = 0;
+
+  constructor(
+    readonly drone: Drone,
+    readonly socket: Socket,
+    private readonly host: BridgeHost,
+    private readonly options: EndpointOptions,
+  ) {
+    this.powerOnYawRad = drone.attitude().yaw;
+    socket.on('message', (msg, rinfo) => {
+      try {
+        this.receive(msg, rinfo);
+      } catch {
+        // A datagram never takes the server down; the sender gets no answer for this one.
+      }
+    });
+  }
+
+  /** Addresses that receive the state line. */
+  get stateClients(): readonly string[] {
+    return [...this.stateTargets];
+  }
+
+  /** Whether a command is running (its answer not yet sent). */
+  get busy(): boolean {
+    return this.job !== undefined || !this.drone.idle;
+  }
+
+  private send(text: string, to: { address: string; port: number }): void {
+    this.sendRaw(toWireText(text), to);
+  }
+
+  private sendRaw(text: string, to: { address: string; port: number }): void {
+    this.socket.send(text, to.port, to.address, () => {
+      // Send errors (an unreachable client) are not the server's problem.
+    });
+  }
+
+  private receive(msg: Buffer, rinfo: RemoteInfo): void {
+    const decoded = decodeDatagram(msg);
+    if (!decoded.ok) {
+      this.rejected++;
+      this.send(`error ${decoded.error}`, rinfo);
+      return;
+    }
+    this.lastCommandS = this.host.simulation.timeS;
+    this.armed = true;
+    this.command(decoded.text, rinfo);
+  }
+
+  private command(text: string, rinfo: RemoteInfo): void {
+    const sim = this.host.simulation;
+    const drone = this.drone;
+    const isRc = /^rc(\s|$)/i.test(text);
+    const parsed = parseCommandLine(text);
+    if (!parsed.ok) {
+      if (!isRc) this.send(`error ${parsed.error}`, rinfo);
+      return;
+    }
+    const { target, command } = parsed.value;
+    if (target.kind !== 'default')
+      return this.send(`error no prefixes here: this is drone ${drone.id}`, rinfo);
+    if (isEnvironmentCommand(command) || isFormationCommand(command))
+      return this.send('error not a drone command', rinfo);
+    switch (command.kind) {
+      case 'command':
+        if (this.stateTargets.size < MAX_STATE_TARGETS || this.stateTargets.has(rinfo.address))
+          this.stateTargets.add(rinfo.address);
+        return this.send('ok', rinfo);
+      case 'keepalive':
+        return this.send('ok', rinfo);
+      case 'read':
+        return this.send(
+          command.query === 'attitude'
+            ? attitudeAnswer(drone, this.powerOnYawRad)
+            : readValue(command.query, drone, {
+                atmosphere: sim.environment.atmosphere,
+                surfaceBelow: (x, y, z) => sim.surfaceBelow(x, y, z),
+              }),
+          rinfo,
+        );
+      case 'rc':
+        // Sticks never answer; while a command runs they are ignored (the command keeps the drone).
+        if (!this.busy) this.host.submitLine(`${drone.id}: ${parsed.value.text}`, () => undefined);
+        return;
+      case 'stop':
+      case 'emergency':
+        // The interrupted command's answer is dropped: the client hears only this one.
+        this.job = undefined;
+        return this.run(`${drone.id}: ${command.kind}`, { to: rinfo, what: command.kind });
+      default:
+        if (this.busy) return this.send(this.busyReason(), rinfo);
+        return this.run(`${drone.id}: ${parsed.value.text}`, { to: rinfo, what: parsed.value.text });
+    }
+  }
+
+  private busyReason(): string {
+    const job = this.job;
+    if (job === undefined) return `${BUSY_PREFIX} the drone is carrying out a command from elsewhere`;
+    if (job.to === undefined) return `${BUSY_PREFIX} ${job.what}`;
+    return `${BUSY_PREFIX} '${job.what}' has not finished (stop or emergency interrupts it)`;
+  }
+
+  private run(line: string, job: Job): void {
+    this.job = job;
+    this.host.submitLine(line, (reply) => {
+      if (this.job !== job) return;
+      this.job = undefined;
+      this.lastCommandS = this.host.simulation.timeS;
+      if (job.to !== undefined) this.send(reply, job.to);
+    });
+  }
+
+  /** Once a control period or so: lands a flying drone that has had no command for `idleLandS`. */
+  tick(): void {
+    const drone = this.drone;
+    const now = this.host.simulation.timeS;
+    // The timer runs while the drone is idle: a long move is not cut short.
+    if (this.busy) this.lastCommandS = now;
+    if (!this.armed || this.busy) return;
+    const flying = drone.phase === 'flying' || drone.phase === 'openLoop';
+    if (!flying || now - this.lastCommandS < this.options.idleLandS) return;
+    this.run(`${drone.id}: land`, {
+      to: undefined,
+      what: `landing by itself after ${String(this.options.idleLandS)} s without a command`,
+    });
+  }
+
+  /** Sends the state line to every client that sent `command`. */
+  sendState(): void {
+    if (this.stateTargets.size === 0) return;
+    const sim = this.host.simulation;
+    const line = stateLine(
+      this.drone,
+      { atmosphere: sim.environment.atmosphere, surfaceBelow: (x, y, z) => sim.surfaceBelow(x, y, z) },
+      this.powerOnYawRad,
+    );
+    for (const address of this.stateTargets) this.sendRaw(line, { address, port: this.options.statePort });
+  }
+}

@@ -1,0 +1,112 @@
+/**
+ * Helpers for the remote-view tests: a throwaway dist/ with a file beside it that must never be
+ * served, a NodeLoop on the default scene behind a server on port 0, and a recording `ws` client.
+ */
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { WebSocket, type RawData } from 'ws';
+import { startRemoteServer, type RemoteServer } from '../../../src/node/remote/httpServer.ts';
+import { NodeLoop } from '../../../src/node/remote/nodeLoop.ts';
+import type { FromWorker, ToWorker } from '../../../src/worker/protocol.ts';
+
+export const DEFAULT_SCENE = readFileSync(new URL('../../../scenes/default.json', import.meta.url), 'utf8');
+
+/** A temp folder holding `dist/` (index.html, assets/app.js, style.css) and `secret.txt` beside it. */
+export function fixtureDist(): { root: string; dist: string; remove(): void } {
+  const root = mkdtempSync(join(tmpdir(), 'quadsim-remote-'));
+  const dist = join(root, 'dist');
+  mkdirSync(join(dist, 'assets'), { recursive: true });
+  writeFileSync(join(dist, 'index.html'), '<!doctype html><title>quadsim</title>');
+  writeFileSync(join(dist, 'assets', 'app.js'), 'export const x = 1;\n');
+  writeFileSync(join(dist, 'style.css'), 'body{}\n');
+  writeFileSync(join(root, 'secret.txt'), 'do not serve\n');
+  return { root, dist, remove: () => rmSync(root, { recursive: true, force: true }) };
+}
+
+export interface Running {
+  readonly loop: NodeLoop;
+  readonly server: RemoteServer;
+  close(): Promise<void>;
+}
+
+/** A NodeLoop running `sceneText` (default scene) and a server on 127.0.0.1:0 serving `dist`. */
+export async function startRunning(dist: string, sceneText = DEFAULT_SCENE): Promise<Running> {
+  const loop = new NodeLoop();
+  const loaded = await loop.load(sceneText);
+  if (!loaded.ok) throw new Error(`scene refused: ${JSON.stringify(loaded.problems)}`);
+  const server = await startRemoteServer({ port: 0, distDir: dist, loop });
+  return {
+    loop,
+    server,
+    close: async () => {
+      await server.close();
+      loop.stop();
+    },
+  };
+}
+
+/** A `ws` client recording what the server sends: snapshots decoded, the rest parsed. */
+export class Peer {
+  readonly messages: FromWorker[] = [];
+  readonly snapshots: Float64Array[] = [];
+  private readonly waiters = new Set<() => void>();
+
+  private constructor(readonly ws: WebSocket) {
+    ws.binaryType = 'arraybuffer';
+    ws.on('message', (data: RawData, isBinary: boolean) => {
+      if (isBinary && data instanceof ArrayBuffer) this.snapshots.push(new Float64Array(data));
+      else if (!isBinary) this.messages.push(JSON.parse(String(data)) as FromWorker);
+      for (const wake of [...this.waiters]) wake();
+    });
+  }
+
+  static connect(url: string): Promise<Peer> {
+    return new Promise((resolve, reject) => {
+      const ws = new WebSocket(url);
+      const peer = new Peer(ws);
+      ws.once('open', () => resolve(peer));
+      ws.once('error', reject);
+    });
+  }
+
+  send(message: ToWorker | Record<string, unknown>): void {
+    this.ws.send(JSON.stringify(message));
+  }
+
+  /** Resolves once `accept` holds (checked on every frame); rejects after `timeoutMs`. */
+  until(accept: () => boolean, what: string, timeoutMs = 30_000): Promise<void> {
+    if (accept()) return Promise.resolve();
+    return new Promise((resolve, reject) => {
+      const timer = setTimeout(() => {
+        this.waiters.delete(check);
+        reject(new Error(`timed out waiting for ${what}`));
+      }, timeoutMs);
+      const check = (): void => {
+        if (!accept()) return;
+        clearTimeout(timer);
+        this.waiters.delete(check);
+        resolve();
+      };
+      this.waiters.add(check);
+    });
+  }
+
+  /** The `reply` messages received so far. */
+  replies(): Extract<FromWorker, { type: 'reply' }>[] {
+    return this.messages.filter((m): m is Extract<FromWorker, { type: 'reply' }> => m.type === 'reply');
+  }
+
+  /** The `loaded` messages received so far. */
+  loads(): Extract<FromWorker, { type: 'loaded' }>[] {
+    return this.messages.filter((m): m is Extract<FromWorker, { type: 'loaded' }> => m.type === 'loaded');
+  }
+
+  close(): Promise<void> {
+    if (this.ws.readyState === WebSocket.CLOSED) return Promise.resolve();
+    return new Promise((resolve) => {
+      this.ws.once('close', () => resolve());
+      this.ws.close();
+    });
+  }
+}

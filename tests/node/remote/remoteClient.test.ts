@@ -1,0 +1,186 @@
+import { spawn } from 'node:child_process';
+import { createInterface } from 'node:readline';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { WebSocket, type RawData } from 'ws';
+import type { SimulatorEvents } from '../../../src/app/api.ts';
+import { createRemoteClient, resolveServerUrl, type SocketFactory } from '../../../src/app/remoteClient.ts';
+import { DEFAULT_SCENE, fixtureDist, Peer, startRunning, type Running } from './helpers.ts';
+
+/** The page's socket, played by `ws` (Node 20 has no WebSocket global). */
+const wsSocket: SocketFactory = (url, events) => {
+  const ws = new WebSocket(url);
+  ws.binaryType = 'arraybuffer';
+  let live = true;
+  ws.on('open', () => live && events.open());
+  ws.on('message', (data: RawData, isBinary: boolean) => {
+    if (!live) return;
+    if (isBinary && data instanceof ArrayBuffer) events.message(data);
+    else if (!isBinary) events.message(String(data));
+  });
+  ws.on('close', (code, reason) => live && events.close(code, reason.toString()));
+  ws.on('error', () => undefined);
+  return {
+    send: (text) => ws.send(text),
+    close: () => {
+      live = false;
+      ws.close();
+    },
+  };
+};
+
+const until = async (accept: () => boolean, what: string, timeoutMs = 30_000): Promise<void> => {
+  const deadline = Date.now() + timeoutMs;
+  while (!accept()) {
+    if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 20));
+  }
+};
+
+describe('remoteClient: the page client over a WebSocket', () => {
+  const fixture = fixtureDist();
+  let running: Running;
+
+  beforeAll(async () => {
+    running = await startRunning(fixture.dist);
+  });
+
+  afterAll(async () => {
+    await running.close();
+    fixture.remove();
+  });
+
+  it('resolves ?server= values', () => {
+    expect(resolveServerUrl('ws://127.0.0.1:9/ws')).toBe('ws://127.0.0.1:9/ws');
+    expect(resolveServerUrl('/ws', 'http://h:8080/index.html')).toBe('ws://h:8080/ws');
+    expect(resolveServerUrl('https://h/ws')).toBe('wss://h/ws');
+  });
+
+  it('attaches without loading, answers commands, and shows the drone the Node simulation flies', async () => {
+    const watcher = await Peer.connect(running.server.wsUrl);
+    const client = createRemoteClient(running.server.wsUrl, { defaultSceneText: '{}' }, wsSocket);
+    const errors: SimulatorEvents['error'][] = [];
+    client.on('error', (e) => errors.push(e));
+    try {
+      await until(() => client.scene !== undefined && client.latest !== undefined, 'the scene');
+      expect(client.scene?.drones.map((d) => d.id)).toEqual(['alpha']);
+      // The placeholder default was not sent: nobody got an announcement of a new scene.
+      expect(watcher.loads().filter((l) => l.requestId === 0)).toHaveLength(1);
+      expect(await client.command('sn?')).toMatch(/^\w+/);
+      client.setSpeed(Number.POSITIVE_INFINITY);
+      expect(await client.command('takeoff')).toBe('ok');
+      await until(() => (client.getState().drones[0]?.position[2] ?? 0) > 0.5, 'the drone high');
+      expect(client.getState().speed).toBe(Number.POSITIVE_INFINITY);
+      expect(running.loop.simulation?.drones[0]?.phase).toBe('flying');
+      expect(watcher.replies()).toEqual([]);
+      client.setSpeed(1);
+      expect(errors).toEqual([]);
+    } finally {
+      client.dispose();
+      await watcher.close();
+    }
+  });
+
+  it('reports a lost connection as an error, and restart() attaches again', async () => {
+    const fixture2 = fixtureDist();
+    const other = await startRunning(fixture2.dist);
+    const url = other.server.wsUrl;
+    const port = other.server.port;
+    const client = createRemoteClient(url, { defaultSceneText: DEFAULT_SCENE }, wsSocket);
+    const errors: string[] = [];
+    client.on('error', (e) => errors.push(e.message));
+    try {
+      await until(() => client.scene !== undefined, 'the scene');
+      await other.close();
+      await until(() => errors.length === 1, 'the error');
+      expect(errors[0]).toMatch(/connection to the simulation server .* closed/);
+      expect(await client.command('sn?')).toMatch(/^error simulator stopped/);
+      // Nothing listens: the restart fails the same way.
+      const failed = await client.restart();
+      expect(failed.ok).toBe(false);
+      await until(() => errors.length === 2, 'the second error');
+      expect(errors[1]).toMatch(/cannot connect/);
+      const revived = await startRunningOn(fixture2.dist, port);
+      try {
+        const result = await client.restart();
+        expect(result.ok).toBe(true);
+        expect(await client.command('battery?')).toMatch(/^\d+$/);
+      } finally {
+        client.dispose();
+        await revived.close();
+      }
+    } finally {
+      client.dispose();
+      fixture2.remove();
+    }
+  });
+});
+
+/** A server on a given port (the one a client lost). */
+async function startRunningOn(dist: string, port: number): Promise<Running> {
+  const { NodeLoop } = await import('../../../src/node/remote/nodeLoop.ts');
+  const { startRemoteServer } = await import('../../../src/node/remote/httpServer.ts');
+  const loop = new NodeLoop();
+  await loop.load(DEFAULT_SCENE);
+  const server = await startRemoteServer({ port, distDir: dist, loop });
+  return {
+    loop,
+    server,
+    close: async () => {
+      await server.close();
+      loop.stop();
+    },
+  };
+}
+
+describe('src/node/remote/main.ts', () => {
+  it('runs a scene, prints where it listens, serves the page, and exits 0 on SIGTERM', async () => {
+    const fixture = fixtureDist();
+    const child = spawn(
+      process.execPath,
+      [
+        '--import',
+        'tsx',
+        'src/node/remote/main.ts',
+        'scenes/default.json',
+        '--http',
+        '0',
+        '--dist',
+        fixture.dist,
+      ],
+      { cwd: new URL('../../..', import.meta.url), stdio: ['ignore', 'pipe', 'pipe'] },
+    );
+    try {
+      const lines = createInterface({ input: child.stdout });
+      const first = await new Promise<string>((resolve, reject) => {
+        lines.once('line', resolve);
+        child.once('exit', (code) => reject(new Error(`exited ${String(code)} before listening`)));
+      });
+      const where = JSON.parse(first) as { http: string; ws: string; page: string };
+      expect(where.ws).toMatch(/^ws:\/\/127\.0\.0\.1:\d+\/ws$/);
+      expect(where.page).toContain('?server=');
+      const page = await fetch(where.http);
+      expect(await page.text()).toContain('<title>quadsim</title>');
+      const peer = await Peer.connect(where.ws);
+      await peer.until(() => peer.snapshots.length > 0, 'a snapshot');
+      await peer.close();
+      const exited = new Promise<number | null>((resolve) => child.once('exit', resolve));
+      child.kill('SIGTERM');
+      expect(await exited).toBe(0);
+    } finally {
+      if (child.exitCode === null) child.kill('SIGKILL');
+      fixture.remove();
+    }
+  });
+
+  it('exits 2 on a bad scene', async () => {
+    const child = spawn(process.execPath, ['--import', 'tsx', 'src/node/remote/main.ts', 'package.json'], {
+      cwd: new URL('../../..', import.meta.url),
+      stdio: ['ignore', 'ignore', 'pipe'],
+    });
+    let stderr = '';
+    child.stderr.on('data', (chunk: Buffer) => (stderr += chunk.toString()));
+    const code = await new Promise<number | null>((resolve) => child.once('exit', resolve));
+    expect(code).toBe(2);
+    expect(stderr).toMatch(/\$/);
+  });
+});

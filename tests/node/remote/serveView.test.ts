@@ -1,0 +1,88 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { parseSceneText } from '../../../src/core/scene/load.ts';
+import { Simulation, type Reply, type SimEvent } from '../../../src/core/sim/simulation.ts';
+import { attachServeView, type SteppedSimulation } from '../../../src/node/remote/serveView.ts';
+import { D, droneOffset } from '../../../src/worker/snapshot.ts';
+import { DEFAULT_SCENE, fixtureDist, Peer } from './helpers.ts';
+
+/** A stand-in for serve's RunningServer: a Simulation stepped 20 ms per 5 ms tick (4× real time). */
+function stepped(): SteppedSimulation & { close(): void } {
+  const parsed = parseSceneText(DEFAULT_SCENE);
+  if (!parsed.ok) throw new Error('default scene refused');
+  const sim = new Simulation(parsed.value);
+  const waiting = new Map<number, (r: Reply) => void>();
+  const listeners = new Set<(tick: { events: readonly SimEvent[] }) => void>();
+  const drain = (): void => {
+    for (const r of sim.takeReplies()) {
+      waiting.get(r.ticket)?.(r);
+      waiting.delete(r.ticket);
+    }
+  };
+  const timer = setInterval(() => {
+    for (let i = 0; i < 20; i++) sim.step();
+    drain();
+    const events = sim.takeEvents();
+    for (const cb of listeners) cb({ events });
+  }, 5);
+  return {
+    simulation: sim,
+    submit: (line) =>
+      new Promise((resolve) => {
+        waiting.set(sim.submit(line), resolve);
+        drain();
+      }),
+    onTick: (cb) => {
+      listeners.add(cb);
+      return () => listeners.delete(cb);
+    },
+    close: () => clearInterval(timer),
+  };
+}
+
+describe('attachServeView: the remote view of quadsim serve', () => {
+  const fixture = fixtureDist();
+  const server = stepped();
+  let view: { readonly url: string; close(): Promise<void> };
+
+  beforeAll(async () => {
+    view = await attachServeView(server, 0, { distDir: fixture.dist });
+  });
+
+  afterAll(async () => {
+    await view.close();
+    server.close();
+    fixture.remove();
+  });
+
+  it('rejects when the page has not been built', async () => {
+    await expect(attachServeView(server, 0, { distDir: `${fixture.root}/nowhere` })).rejects.toThrow(
+      /npm run build/,
+    );
+  });
+
+  it('serves the page, greets with the scene, commands go through submit, snapshots follow the drone', async () => {
+    const url = new URL(view.url);
+    const wsUrl = url.searchParams.get('server') ?? '';
+    expect(wsUrl).toMatch(/^ws:\/\/127\.0\.0\.1:\d+\/ws$/);
+    expect(await (await fetch(view.url)).text()).toContain('<title>quadsim</title>');
+    const peer = await Peer.connect(wsUrl);
+    try {
+      await peer.until(() => peer.snapshots.length >= 2, 'snapshots');
+      expect(peer.loads()[0]).toMatchObject({ requestId: 0, ok: true });
+      peer.send({ type: 'command', requestId: 3, text: 'takeoff' });
+      await peer.until(() => peer.replies().length > 0, 'the takeoff reply');
+      expect(peer.replies()[0]).toMatchObject({ requestId: 3, reply: { reply: 'ok' } });
+      const z = droneOffset(0) + D.z;
+      await peer.until(() => (peer.snapshots.at(-1)?.[z] ?? 0) > 0.5, 'a high snapshot');
+      expect(server.simulation.drones[0]?.phase).toBe('flying');
+      expect(
+        peer.messages.some((m) => m.type === 'events' && m.events.some((e) => e.kind === 'takeoff')),
+      ).toBe(true);
+      peer.send({ type: 'reset', requestId: 4 });
+      await peer.until(() => peer.loads().some((l) => l.requestId === 4), 'the refusal');
+      expect(peer.loads().find((l) => l.requestId === 4)?.ok).toBe(false);
+    } finally {
+      await peer.close();
+    }
+  });
+});

@@ -1,0 +1,47 @@
+"""Shared by the real-client scripts: what djitellopy sent, checkpoints with the test, JSON output.
+
+The scripts use djitellopy 2.5.0 exactly as published. They only listen to its logger (to count the
+datagrams it sent, so a retry after its 7 s answer timeout shows up) and print one JSON object per line:
+  {"checkpoint": name, ...}  then wait for a line on stdin (the test reads the simulated positions)
+  {"result": {...}}          at the end, or {"error": "...", "result": {...}} when a call raised
+"""
+
+import json
+import logging
+import re
+import sys
+import time
+
+SENT = []  # every command djitellopy sent, in order (its own INFO log lines)
+_SEND = re.compile(r"^Send command(?: \(no response expected\))?: '(.*)'$")
+
+
+class _Recorder(logging.Handler):
+    def emit(self, record):
+        m = _SEND.match(record.getMessage())
+        if m:
+            SENT.append(m.group(1))
+
+
+def listen(logger):
+    logger.setLevel(logging.INFO)
+    logger.addHandler(_Recorder())
+    # djitellopy's own handler prints to stderr; the test keeps stderr for diagnostics.
+
+
+def emit(obj):
+    sys.stdout.write(json.dumps(obj) + "\n")
+    sys.stdout.flush()
+
+
+def checkpoint(name, **extra):
+    emit({"checkpoint": name, **extra})
+    line = sys.stdin.readline()
+    if not line:
+        raise SystemExit("stdin closed at checkpoint " + name)
+
+
+def timed(fn):
+    t0 = time.monotonic()
+    value = fn()
+    return value, round(time.monotonic() - t0, 3)

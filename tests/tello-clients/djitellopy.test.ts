@@ -1,0 +1,422 @@
+/**
+ * Real-client tests: unmodified djitellopy 2.5.0 (PyPI, in .venv/tello, scripts/setup-python.sh) flies
+ * `quadsim serve` through the same-machine route (scripts/tello-netns.sh): the server runs in a network
+ * namespace with one address per drone, the client on the host binds 8889/8890 itself as it always does.
+ *
+ * The clients' answers are asserted, and so are the drones' positions in the simulation: at every
+ * checkpoint the Python script waits while this file asks the server (serve-probe.ts: startServer,
+ * the code behind `quadsim serve`) where every drone is. A last test starts `quadsim serve` itself, as
+ * the README tells users to, and connects to it.
+ *
+ * Runs as root on Linux with `ip netns` (CI is root); skipped with the reason otherwise. Uses its own
+ * namespace and /24 (QUADSIM_NETNS, QUADSIM_SUBNET) so it never touches a developer's `quadsim` one,
+ * and tears it down afterwards, also on failure.
+ */
+import { spawn, spawnSync, type ChildProcessWithoutNullStreams } from 'node:child_process';
+import { resolve } from 'node:path';
+import { createInterface } from 'node:readline';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+const ROOT = resolve(import.meta.dirname, '../..');
+const NETNS_SH = resolve(ROOT, 'scripts/tello-netns.sh');
+const SETUP_SH = resolve(ROOT, 'scripts/setup-python.sh');
+const TSX = resolve(ROOT, 'node_modules/.bin/tsx');
+const CLIENTS = resolve(ROOT, 'tests/tello-clients');
+
+const NS = 'qsim-test';
+const SUBNET = '192.168.213';
+const droneIp = (k: number): string => `${SUBNET}.${10 + k}`;
+const NETNS_ENV = { ...process.env, QUADSIM_NETNS: NS, QUADSIM_SUBNET: SUBNET };
+
+/**
+ * The distance of the horizontal moves, cm: 100 as issue 5 asks. QUADSIM_TEST_MOVE_CM (20–500) is a
+ * diagnostic knob only: it tells a harness problem from a slow move (djitellopy gives up after 7 s).
+ */
+const MOVE_CM = Number(process.env['QUADSIM_TEST_MOVE_CM'] ?? 100);
+const M = MOVE_CM / 100;
+/** Position tolerance: a move answers within 5 cm of its target (README). */
+const POS_TOL_M = 0.08;
+
+function skipReason(): string | undefined {
+  if (process.platform !== 'linux') return 'not Linux (network namespaces are Linux only)';
+  if (process.getuid?.() !== 0) return 'not root (the namespace helper needs root; CI runs as root)';
+  const ip = spawnSync('ip', ['netns', 'list'], { encoding: 'utf8' });
+  if (ip.error !== undefined || ip.status !== 0)
+    return `\`ip netns\` unavailable: ${ip.error?.message ?? ip.stderr}`;
+  return undefined;
+}
+const SKIP = skipReason();
+if (SKIP !== undefined) console.warn(`tests/tello-clients skipped: ${SKIP}`);
+
+function netns(...args: string[]): string {
+  const r = spawnSync('bash', [NETNS_SH, ...args], { env: NETNS_ENV, encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`tello-netns.sh ${args.join(' ')} failed (${r.status}): ${r.stderr}`);
+  return r.stdout;
+}
+
+interface Vec {
+  x: number;
+  y: number;
+  z: number;
+  yawDeg: number;
+  phase: string;
+}
+
+/** A child process in the namespace, its output kept line by line. */
+class NsProcess {
+  readonly out: string[] = [];
+  readonly err: string[] = [];
+  private readonly waiters: ((line: string) => boolean)[] = [];
+  private readonly exited: Promise<void>;
+
+  constructor(readonly child: ChildProcessWithoutNullStreams) {
+    createInterface({ input: child.stdout }).on('line', (l) => {
+      this.out.push(l);
+      const i = this.waiters.findIndex((w) => w(l));
+      if (i >= 0) this.waiters.splice(i, 1);
+    });
+    createInterface({ input: child.stderr }).on('line', (l) => this.err.push(l));
+    this.exited = new Promise((res) => child.on('exit', () => res()));
+  }
+
+  static spawn(args: string[]): NsProcess {
+    // `ip netns exec` execs the command: the child is the server itself (tsx), no shell in between.
+    return new NsProcess(
+      spawn('bash', [NETNS_SH, 'exec', ...args], {
+        cwd: ROOT,
+        env: NETNS_ENV,
+        stdio: ['pipe', 'pipe', 'pipe'],
+      }),
+    );
+  }
+
+  /** The first stdout line (from now on, or already printed) that `match` accepts. */
+  line(match: (line: string) => boolean, timeoutMs: number, what: string, from = 0): Promise<string> {
+    const seen = this.out.slice(from).find(match);
+    if (seen !== undefined) return Promise.resolve(seen);
+    return new Promise((res, rej) => {
+      const timer = setTimeout(
+        () => rej(new Error(`${what}: nothing within ${timeoutMs} ms\n${this.tail()}`)),
+        timeoutMs,
+      );
+      const onExit = (): void =>
+        rej(new Error(`${what}: the server exited (${this.child.exitCode})\n${this.tail()}`));
+      this.child.once('exit', onExit);
+      this.waiters.push((l) => {
+        if (!match(l)) return false;
+        clearTimeout(timer);
+        this.child.off('exit', onExit);
+        res(l);
+        return true;
+      });
+    });
+  }
+
+  tail(): string {
+    return `server stdout (tail):\n${this.out.slice(-20).join('\n')}\nserver stderr (tail):\n${this.err.slice(-20).join('\n')}`;
+  }
+
+  /** SIGINT, then SIGKILL after 5 s; `tello-netns.sh down` ends anything left in the namespace. */
+  async stop(): Promise<void> {
+    if (this.child.exitCode === null && this.child.signalCode === null) {
+      this.child.kill('SIGINT');
+      const t = setTimeout(() => this.child.kill('SIGKILL'), 5000);
+      await this.exited;
+      clearTimeout(t);
+    }
+  }
+}
+
+/** The server (serve-probe.ts: startServer behind a read-only position query) in the namespace. */
+class Server extends NsProcess {
+  static async start(scene: string, ids: readonly string[]): Promise<Server> {
+    const pairs = ids.map((id, i) => `${id}=${droneIp(i + 1)}`);
+    const child = spawn(
+      'bash',
+      [NETNS_SH, 'exec', TSX, resolve(CLIENTS, 'serve-probe.ts'), scene, ...pairs],
+      {
+        cwd: ROOT,
+        env: NETNS_ENV,
+        stdio: ['pipe', 'pipe', 'pipe'],
+      },
+    );
+    const server = new Server(child);
+    try {
+      await server.line((l) => l.startsWith('ready '), 30_000, 'server ready');
+    } catch (e) {
+      await server.stop();
+      throw e;
+    }
+    return server;
+  }
+
+  /** Every drone's position, yaw and phase in the simulation now. */
+  async positions(): Promise<Record<string, Vec>> {
+    const before = this.out.length;
+    this.child.stdin.write('positions\n');
+    const line = await this.line((l) => l.startsWith('{"t":'), 5000, 'positions', before);
+    return (JSON.parse(line) as { drones: Record<string, Vec> }).drones;
+  }
+}
+
+interface ClientRun {
+  code: number | null;
+  result: Record<string, unknown> | undefined;
+  error: string | undefined;
+  checkpoints: { name: string; value: unknown; positions: Record<string, Vec> }[];
+  stderr: string;
+}
+
+/** Runs a client script with the venv's python; at each checkpoint reads the positions, then lets it go on. */
+function runClient(
+  python: string,
+  server: Server | undefined,
+  script: string,
+  args: string[],
+  timeoutMs: number,
+): Promise<ClientRun> {
+  return new Promise((res) => {
+    const child = spawn(python, ['-u', '-B', resolve(CLIENTS, script), ...args], {
+      cwd: CLIENTS,
+      stdio: ['pipe', 'pipe', 'pipe'],
+    });
+    const run: ClientRun = { code: null, result: undefined, error: undefined, checkpoints: [], stderr: '' };
+    child.stderr.on('data', (d: Buffer) => (run.stderr += d.toString()));
+    const timer = setTimeout(() => {
+      run.error = `client timed out after ${timeoutMs} ms`;
+      child.kill('SIGKILL');
+    }, timeoutMs);
+    let chain = Promise.resolve();
+    createInterface({ input: child.stdout }).on('line', (line) => {
+      let msg: Record<string, unknown>;
+      try {
+        msg = JSON.parse(line) as Record<string, unknown>;
+      } catch {
+        run.stderr += `(stdout) ${line}\n`;
+        return;
+      }
+      if (typeof msg['checkpoint'] === 'string') {
+        const name = msg['checkpoint'];
+        chain = chain.then(async () => {
+          const positions = (await server?.positions()) ?? {};
+          run.checkpoints.push({ name, value: msg['value'] ?? msg['values'], positions });
+          child.stdin.write('\n');
+        });
+      } else {
+        run.result = msg['result'] as Record<string, unknown> | undefined;
+        if (typeof msg['error'] === 'string') run.error = `${msg['error']}\n${String(msg['trace'] ?? '')}`;
+      }
+    });
+    child.on('exit', (code) => {
+      clearTimeout(timer);
+      run.code = code;
+      void chain.then(() => res(run));
+    });
+  });
+}
+
+function explain(run: ClientRun, server: NsProcess): string {
+  return [
+    `client exit ${run.code}: ${run.error ?? ''}`,
+    `result: ${JSON.stringify(run.result)}`,
+    `checkpoints: ${JSON.stringify(run.checkpoints)}`,
+    `client stderr (tail):\n${run.stderr.split('\n').slice(-40).join('\n')}`,
+    server.tail(),
+  ].join('\n');
+}
+
+function at(run: ClientRun, name: string): Record<string, Vec> {
+  const c = run.checkpoints.find((k) => k.name === name);
+  if (c === undefined) throw new Error(`no checkpoint ${name}`);
+  return c.positions;
+}
+
+function expectNear(p: Vec | undefined, want: { x: number; y: number; z: number }, what: string): void {
+  expect(p, what).toBeDefined();
+  if (p === undefined) return;
+  const d = Math.hypot(p.x - want.x, p.y - want.y, p.z - want.z);
+  expect(
+    d,
+    `${what}: at (${p.x.toFixed(3)}, ${p.y.toFixed(3)}, ${p.z.toFixed(3)}), want (${want.x}, ${want.y}, ${want.z})`,
+  ).toBeLessThan(POS_TOL_M);
+}
+
+describe.skipIf(SKIP !== undefined)('unmodified djitellopy 2.5.0 through the namespace helper', () => {
+  let python = '';
+
+  beforeAll(() => {
+    const setup = spawnSync('bash', [SETUP_SH], { cwd: ROOT, encoding: 'utf8' });
+    if (setup.status !== 0) throw new Error(`setup-python.sh failed: ${setup.stderr}`);
+    python = resolve(ROOT, setup.stdout.trim().split('\n').pop() ?? '');
+    netns('down'); // anything a killed run left behind
+    netns('up', '3');
+  }, 300_000);
+
+  afterAll(() => {
+    netns('down');
+    expect(netns('status')).toContain('down');
+  });
+
+  it('Tello: connect, takeoff, up, forward, cw, height, battery, land — replies and simulated positions', async () => {
+    const server = await Server.start('scenes/tello.json', ['alpha']);
+    try {
+      const run = await runClient(python, server, 'single.py', [droneIp(1), String(MOVE_CM)], 150_000);
+      const why = explain(run, server);
+      expect(run.error, why).toBeUndefined();
+      expect(run.code, why).toBe(0);
+      const result = run.result ?? {};
+      // Every command went out once: no djitellopy retry (it resends after 7 s without an answer).
+      expect(result['sent'], why).toEqual([
+        'command',
+        'takeoff',
+        'up 50',
+        `forward ${MOVE_CM}`,
+        'cw 90',
+        'height?',
+        'battery?',
+        'land',
+      ]);
+      const steps = Object.fromEntries(
+        (result['steps'] as { call: string; value: unknown }[]).map((s) => [s.call, s.value]),
+      );
+      expect(result['state_keys'], why).toEqual(
+        [
+          'mid',
+          'x',
+          'y',
+          'z',
+          'mpry',
+          'pitch',
+          'roll',
+          'yaw',
+          'vgx',
+          'vgy',
+          'vgz',
+          'templ',
+          'temph',
+          'tof',
+          'h',
+          'bat',
+          'baro',
+          'time',
+          'agx',
+          'agy',
+          'agz',
+        ].sort(),
+      );
+      expect(Math.abs((steps['get_height'] as number) - 130), why).toBeLessThanOrEqual(10);
+      expect(Math.abs((steps['query_height'] as number) - 130), why).toBeLessThanOrEqual(10);
+      for (const k of ['get_battery@start', 'get_battery', 'query_battery']) {
+        expect(steps[k], `${k}\n${why}`).toBeGreaterThanOrEqual(90);
+        expect(steps[k], `${k}\n${why}`).toBeLessThanOrEqual(100);
+      }
+      expect(Math.abs(Math.abs(steps['get_yaw'] as number) - 90), why).toBeLessThanOrEqual(2);
+
+      // The drone in the simulation (scene: alpha at the origin facing east, +x).
+      expectNear(at(run, 'connect')['alpha'], { x: 0, y: 0, z: 0 }, 'after connect');
+      expectNear(at(run, 'takeoff')['alpha'], { x: 0, y: 0, z: 0.8 }, 'after takeoff');
+      expectNear(at(run, 'move_up(50)')['alpha'], { x: 0, y: 0, z: 1.3 }, 'after up 50');
+      expectNear(at(run, 'move_forward')['alpha'], { x: M, y: 0, z: 1.3 }, `after forward ${MOVE_CM}`);
+      const turned = at(run, 'rotate_clockwise(90)')['alpha'];
+      expect(turned).toBeDefined();
+      expectNear(turned, { x: M, y: 0, z: 1.3 }, 'after cw 90');
+      expect(
+        Math.abs((turned?.yawDeg ?? NaN) - -90),
+        'cw 90 from east faces south (ENU yaw −90°)',
+      ).toBeLessThan(1.5);
+      expectNear(at(run, 'land')['alpha'], { x: M, y: 0, z: 0 }, 'after land');
+      console.info(`djitellopy single: ${JSON.stringify(result['steps'])}`);
+    } finally {
+      await server.stop();
+    }
+  }, 200_000);
+
+  it('TelloSwarm.fromIps of three drones flies a square together — replies and simulated positions', async () => {
+    const ids = ['alpha', 'bravo', 'charlie'];
+    const server = await Server.start('scenes/tello-swarm.json', ids);
+    try {
+      const run = await runClient(
+        python,
+        server,
+        'swarm.py',
+        [String(MOVE_CM), droneIp(1), droneIp(2), droneIp(3)],
+        240_000,
+      );
+      const why = explain(run, server);
+      expect(run.error, why).toBeUndefined();
+      expect(run.code, why).toBe(0);
+      const result = run.result ?? {};
+      const sent = result['sent'] as string[];
+      for (const c of [
+        'command',
+        'takeoff',
+        `forward ${MOVE_CM}`,
+        `left ${MOVE_CM}`,
+        `back ${MOVE_CM}`,
+        `right ${MOVE_CM}`,
+        'battery?',
+        'land',
+      ]) {
+        expect(sent.filter((s) => s === c).length, `'${c}' sent once per drone\n${why}`).toBe(3);
+      }
+      expect(sent.length, why).toBe(24);
+      for (const b of result['query_battery'] as number[]) expect(b, why).toBeGreaterThanOrEqual(90);
+      for (const h of result['height'] as number[]) expect(Math.abs(h - 80), why).toBeLessThanOrEqual(10);
+
+      // Scene: alpha, bravo, charlie at y = −3, 0, 3, facing east; forward = +x, left = +y.
+      const start: Record<string, number> = { alpha: -3, bravo: 0, charlie: 3 };
+      const corners: [string, number, number, number][] = [
+        ['takeoff', 0, 0, 0.8],
+        ['move_forward', M, 0, 0.8],
+        ['move_left', M, M, 0.8],
+        ['move_back', 0, M, 0.8],
+        ['move_right', 0, 0, 0.8],
+        ['land', 0, 0, 0],
+      ];
+      for (const [name, dx, dy, z] of corners) {
+        const p = at(run, name);
+        for (const id of ids)
+          expectNear(p[id], { x: dx, y: (start[id] ?? NaN) + dy, z }, `${id} after ${name}`);
+      }
+      for (const id of ids) expect(at(run, 'land')[id]?.phase, `${id} landed`).toBe('grounded');
+      console.info(`djitellopy swarm: ${JSON.stringify(result['legs'])}`);
+    } finally {
+      await server.stop();
+    }
+  }, 300_000);
+
+  it('`quadsim serve` as the README starts it: djitellopy connects, reads battery and height', async () => {
+    const server = NsProcess.spawn([
+      TSX,
+      'src/node/cli.ts',
+      'serve',
+      'scenes/tello.json',
+      '--address',
+      `alpha=${droneIp(1)}`,
+    ]);
+    try {
+      await server.line(
+        (l) => l.startsWith(`alpha: udp ${droneIp(1)}:8889`),
+        30_000,
+        'quadsim serve listening',
+      );
+      const run = await runClient(python, undefined, 'connect.py', [droneIp(1)], 60_000);
+      const why = `${explain(run, server)}`;
+      expect(run.error, why).toBeUndefined();
+      expect(run.code, why).toBe(0);
+      expect(run.result?.['sent'], why).toEqual(['command', 'battery?', 'height?']);
+      expect(run.result?.['query_battery'], why).toBeGreaterThanOrEqual(90);
+      expect(run.result?.['query_height'], why).toBe(0);
+      expect(run.result?.['get_height'], why).toBe(0);
+    } finally {
+      await server.stop();
+    }
+    expect(server.out, server.tail()).toContain('stopped');
+  }, 120_000);
+});
+
+if (SKIP !== undefined) {
+  describe('unmodified djitellopy 2.5.0 through the namespace helper', () => {
+    it.skip(`skipped: ${SKIP}`, () => undefined);
+  });
+}
