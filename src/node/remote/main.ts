@@ -34,9 +34,6 @@ async function main(argv: readonly string[]): Promise<void> {
   const port = Number(values.http ?? '8080');
   if (!Number.isInteger(port) || port < 0 || port > 65535)
     fail([`--http: expected a port 0–65535, got '${values.http ?? ''}'`]);
-  const distDir = resolve(values.dist ?? DEFAULT_DIST);
-  if (!existsSync(join(distDir, 'index.html')))
-    fail([`${distDir}/index.html is missing: run npm run build first`]);
   let sceneText: string;
   try {
     sceneText = readFileSync(scenePath, 'utf8');
@@ -49,6 +46,12 @@ async function main(argv: readonly string[]): Promise<void> {
   if (!loaded.ok) {
     loop.stop();
     fail(loaded.problems.map((p) => `${p.path}: ${p.message}`));
+  }
+  // The scene is checked first: its problems are worth more than a missing build.
+  const distDir = resolve(values.dist ?? DEFAULT_DIST);
+  if (!existsSync(join(distDir, 'index.html'))) {
+    loop.stop();
+    fail([`${distDir}/index.html is missing: run npm run build first`]);
   }
   const server = await startRemoteServer({ port, host: values.host ?? '127.0.0.1', distDir, loop });
   process.stdout.write(`${JSON.stringify({ http: server.url, ws: server.wsUrl, page: server.pageUrl })}\n`);
