@@ -15,6 +15,19 @@ const EXAMPLES = exampleScenes(
     import: 'default',
   }),
 );
+/** The metadata name of a scene file's text, or undefined when it has none. */
+function sceneName(text: string): string | undefined {
+  try {
+    const parsed: unknown = JSON.parse(text);
+    if (typeof parsed !== 'object' || parsed === null || !('metadata' in parsed)) return undefined;
+    const metadata: unknown = parsed.metadata;
+    if (typeof metadata !== 'object' || metadata === null || !('name' in metadata)) return undefined;
+    return typeof metadata.name === 'string' ? metadata.name : undefined;
+  } catch {
+    return undefined;
+  }
+}
+
 /** The picker's value for a scene from a file. */
 const FILE_VALUE = '';
 
@@ -61,9 +74,13 @@ export function mountSceneLoader(doc: Document, sim: Simulator, dropTarget: HTML
     errors.replaceChildren(...problemLines(problems).map((line) => el(doc, 'li', {}, line)));
   };
 
+  /** Loads started here (the picker, the file chooser, a drop) that have not answered yet. */
+  let ownLoads = 0;
+
   /** Loads `text`; on success the picker shows `value` (a path, or the file option). */
   const load = async (text: string, value: string, fileName?: string): Promise<void> => {
-    const result = await sim.loadScene(text);
+    ownLoads++;
+    const result = await sim.loadScene(text).finally(() => ownLoads--);
     if (result.ok) {
       showProblems([]);
       if (value === FILE_VALUE) {
@@ -93,7 +110,20 @@ export function mountSceneLoader(doc: Document, sim: Simulator, dropTarget: HTML
   const hasFiles = (e: DragEvent): boolean => e.dataTransfer?.types.includes('Files') ?? false;
 
   const offs = [
-    sim.on('loaded', () => showProblems([])),
+    sim.on('loaded', (info) => {
+      showProblems([]);
+      // A scene loaded from elsewhere (the API, the iframe, `?scene=`): unless it is the example the
+      // picker shows (the page's default at start), the picker says what is loaded.
+      if (ownLoads > 0) return;
+      const shown = EXAMPLES.find((s) => s.path === picker.value);
+      void (shown === undefined ? Promise.resolve('') : shown.load()).then((text) => {
+        if (ownLoads > 0 || sceneName(text) === info.name) return;
+        fileOption.textContent = `loaded: ${info.name}`;
+        fileOption.hidden = false;
+        current = FILE_VALUE;
+        picker.value = current;
+      });
+    }),
     sim.on('loadFailed', ({ problems }) => showProblems(problems)),
     listen(picker, 'change', () => {
       const scene = EXAMPLES.find((s) => s.path === picker.value);
