@@ -4,16 +4,13 @@
  * `quadsim serve <scene.json> …`: the Tello SDK server (src/node/serve.ts).
  */
 import { createWriteStream, readFileSync, type WriteStream } from 'node:fs';
-import { parseArgs } from 'node:util';
+import { parseVerbArgs, reportProblems } from './args.ts';
 import { runHeadless } from './run.ts';
 
 const USAGE =
   'usage: quadsim run <scene.json> [--script <file>] [--duration <s>] [--rate <Hz>] [--out <file.csv>] [--seed <n>]';
 
-function fail(problems: readonly string[]): number {
-  for (const p of problems) process.stderr.write(`${p}\n`);
-  return 2;
-}
+const fail = reportProblems;
 
 function readText(path: string, what: string): { text: string } | { problem: string } {
   try {
@@ -47,28 +44,19 @@ export async function main(argv: readonly string[]): Promise<number> {
     ]);
     return serveMain(argv.slice(1), (server, port) => attachServeView(server, port));
   }
-  let parsed;
-  try {
-    parsed = parseArgs({
-      args: [...argv],
-      allowPositionals: true,
-      options: {
-        script: { type: 'string' },
-        duration: { type: 'string' },
-        rate: { type: 'string' },
-        out: { type: 'string' },
-        seed: { type: 'string' },
-        help: { type: 'boolean', short: 'h' },
-      },
-    });
-  } catch (e) {
-    return fail([e instanceof Error ? e.message : String(e), USAGE]);
-  }
+  const parsed = parseVerbArgs(
+    argv,
+    {
+      script: { type: 'string' },
+      duration: { type: 'string' },
+      rate: { type: 'string' },
+      out: { type: 'string' },
+      seed: { type: 'string' },
+    },
+    USAGE,
+  );
+  if (typeof parsed === 'number') return parsed;
   const { values, positionals } = parsed;
-  if (values.help === true) {
-    process.stdout.write(`${USAGE}\n`);
-    return 0;
-  }
   const [verb, scenePath, ...extra] = positionals;
   if (verb !== 'run' || scenePath === undefined || extra.length > 0) return fail([USAGE]);
   const problems: string[] = [];

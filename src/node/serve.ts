@@ -6,7 +6,7 @@
  */
 import { createSocket, type Socket } from 'node:dgram';
 import { readFileSync } from 'node:fs';
-import { parseArgs } from 'node:util';
+import { parseVerbArgs, reportProblems } from './args.ts';
 import { parseSceneText, formatSceneProblems } from '../core/scene/index.ts';
 import type { Scene } from '../core/scene/index.ts';
 import { Simulation, type Reply, type SimEvent } from '../core/sim/simulation.ts';
@@ -253,33 +253,21 @@ function port(name: string, text: string | undefined, fallback: number, problems
  * or an address that cannot be bound (every problem on stderr).
  */
 export async function serveMain(argv: readonly string[], attachHttp?: HttpAttachment): Promise<number> {
-  const fail = (problems: readonly string[]): number => {
-    for (const p of problems) process.stderr.write(`${p}\n`);
-    return 2;
-  };
-  let parsed;
-  try {
-    parsed = parseArgs({
-      args: [...argv],
-      allowPositionals: true,
-      options: {
-        address: { type: 'string', multiple: true },
-        port: { type: 'string' },
-        'state-port': { type: 'string' },
-        'idle-land': { type: 'string' },
-        seed: { type: 'string' },
-        http: { type: 'string' },
-        help: { type: 'boolean', short: 'h' },
-      },
-    });
-  } catch (e) {
-    return fail([e instanceof Error ? e.message : String(e), SERVE_USAGE]);
-  }
+  const fail = reportProblems;
+  const parsed = parseVerbArgs(
+    argv,
+    {
+      address: { type: 'string', multiple: true },
+      port: { type: 'string' },
+      'state-port': { type: 'string' },
+      'idle-land': { type: 'string' },
+      seed: { type: 'string' },
+      http: { type: 'string' },
+    },
+    SERVE_USAGE,
+  );
+  if (typeof parsed === 'number') return parsed;
   const { values, positionals } = parsed;
-  if (values.help === true) {
-    process.stdout.write(`${SERVE_USAGE}\n`);
-    return 0;
-  }
   const [scenePath, ...extra] = positionals;
   if (scenePath === undefined || extra.length > 0) return fail([SERVE_USAGE]);
   const problems: string[] = [];
