@@ -9,6 +9,7 @@ import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium, type BrowserContext, type Frame, type Locator, type Page } from 'playwright-core';
+import { afterAll, beforeAll, inject } from 'vitest';
 import type { Simulator } from '../../src/app/api.ts';
 import { ROOT } from './dist.ts';
 
@@ -188,4 +189,27 @@ export async function consoleReply(page: Page, command: string, timeoutMs = 60_0
   await reply.waitFor({ timeout: timeoutMs });
   const read = async (): Promise<string> => ((await reply.textContent()) ?? '').trim();
   return pollUntil(read, (text) => text !== '' && !text.endsWith('…'), timeoutMs);
+}
+
+/**
+ * Opens the simulator page in a fresh Chromium for the test file that calls it (its own beforeAll and
+ * afterAll: browser problems are printed, the browser closed); the returned function gives the page.
+ */
+export function useSimulatorPage(): () => Page {
+  let browser: Browser | undefined;
+  let page: Page | undefined;
+  beforeAll(async () => {
+    browser = await launch();
+    page = await browser.newPage();
+    await page.goto(inject('baseUrl'));
+    await waitForSimulator(page);
+  });
+  afterAll(async () => {
+    if (browser !== undefined && browser.problems.length > 0) console.log(browser.problems.join('\n'));
+    await browser?.close();
+  });
+  return () => {
+    if (page === undefined) throw new Error('the simulator page is not open yet');
+    return page;
+  };
 }

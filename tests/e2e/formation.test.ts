@@ -3,31 +3,13 @@
  * drone's projected position lies inside the canvas.
  */
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, expect, inject, it } from 'vitest';
-import {
-  frameCount,
-  launch,
-  pollUntil,
-  shot,
-  viewCanvas,
-  waitForSimulator,
-  type Browser,
-  type QuadsimWindow,
-} from './browser.ts';
+import { beforeAll, expect, it } from 'vitest';
+import { frameCount, pollUntil, shot, useSimulatorPage, viewCanvas, type QuadsimWindow } from './browser.ts';
 
-let browser: Browser | undefined;
+const openPage = useSimulatorPage();
 let page: Page;
-
-beforeAll(async () => {
-  browser = await launch();
-  page = await browser.newPage();
-  await page.goto(inject('baseUrl'));
-  await waitForSimulator(page);
-});
-
-afterAll(async () => {
-  if (browser !== undefined && browser.problems.length > 0) console.log(browser.problems.join('\n'));
-  await browser?.close();
+beforeAll(() => {
+  page = openPage();
 });
 
 interface Projection {

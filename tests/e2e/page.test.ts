@@ -3,36 +3,25 @@
  * the drone, the weather shows particles.
  */
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import {
   altitude,
   consoleReply,
   frameCount,
-  launch,
   pixelStats,
   pollUntil,
   shot,
   simTime,
   typeCommand,
+  useSimulatorPage,
   viewCanvas,
-  waitForSimulator,
-  type Browser,
   type QuadsimWindow,
 } from './browser.ts';
 
-let browser: Browser | undefined;
+const openPage = useSimulatorPage();
 let page: Page;
-
-beforeAll(async () => {
-  browser = await launch();
-  page = await browser.newPage();
-  await page.goto(inject('baseUrl'));
-  await waitForSimulator(page);
-});
-
-afterAll(async () => {
-  if (browser !== undefined && browser.problems.length > 0) console.log(browser.problems.join('\n'));
-  await browser?.close();
+beforeAll(() => {
+  page = openPage();
 });
 
 const particleCount = (p: Page): Promise<number> =>

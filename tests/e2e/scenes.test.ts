@@ -3,30 +3,13 @@
  * error through `loadScene`, and a broken file through the page's file chooser.
  */
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, expect, inject, it } from 'vitest';
-import {
-  launch,
-  pollUntil,
-  shot,
-  simTime,
-  waitForSimulator,
-  type Browser,
-  type QuadsimWindow,
-} from './browser.ts';
+import { beforeAll, expect, it } from 'vitest';
+import { pollUntil, shot, simTime, useSimulatorPage, type QuadsimWindow } from './browser.ts';
 
-let browser: Browser | undefined;
+const openPage = useSimulatorPage();
 let page: Page;
-
-beforeAll(async () => {
-  browser = await launch();
-  page = await browser.newPage();
-  await page.goto(inject('baseUrl'));
-  await waitForSimulator(page);
-});
-
-afterAll(async () => {
-  if (browser !== undefined && browser.problems.length > 0) console.log(browser.problems.join('\n'));
-  await browser?.close();
+beforeAll(() => {
+  page = openPage();
 });
 
 const droneIds = (p: Page): Promise<string[]> =>
