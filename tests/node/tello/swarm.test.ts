@@ -1,5 +1,6 @@
 /** Three drones on three loopback addresses flying at once; and `quadsim serve` as a process. */
-import { spawn } from 'node:child_process';
+import type { Readable } from 'node:stream';
+import { spawn, type ChildProcessByStdio } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -50,23 +51,18 @@ describe('Tello bridge: three drones', () => {
   });
 });
 
+/** `quadsim serve scenes/three-drones.json --port 0 --address <address>` as a child process. */
+function serveThreeDrones(address: string): ChildProcessByStdio<null, Readable, Readable> {
+  const args = ['--import', 'tsx', 'src/node/cli.ts', 'serve', join(SCENES_DIR, 'three-drones.json')];
+  return spawn(process.execPath, [...args, '--port', '0', '--address', address], {
+    cwd: REPO_DIR,
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+}
+
 describe('quadsim serve', () => {
   it('prints one line per endpoint, answers, and stops cleanly on SIGINT', async () => {
-    const child = spawn(
-      process.execPath,
-      [
-        '--import',
-        'tsx',
-        'src/node/cli.ts',
-        'serve',
-        join(SCENES_DIR, 'three-drones.json'),
-        '--port',
-        '0',
-        '--address',
-        'charlie=127.0.0.9',
-      ],
-      { cwd: REPO_DIR, stdio: ['ignore', 'pipe', 'pipe'] },
-    );
+    const child = serveThreeDrones('charlie=127.0.0.9');
     let out = '';
     child.stdout.on('data', (d: Buffer) => (out += d.toString()));
     const exited = new Promise<number | null>((r) => child.on('exit', (code) => r(code)));
@@ -90,21 +86,7 @@ describe('quadsim serve', () => {
   });
 
   it('exits 2 with a clear message when two drones share an address', async () => {
-    const child = spawn(
-      process.execPath,
-      [
-        '--import',
-        'tsx',
-        'src/node/cli.ts',
-        'serve',
-        join(SCENES_DIR, 'three-drones.json'),
-        '--port',
-        '0',
-        '--address',
-        'alpha=127.0.0.2',
-      ],
-      { cwd: REPO_DIR, stdio: ['ignore', 'pipe', 'pipe'] },
-    );
+    const child = serveThreeDrones('alpha=127.0.0.2');
     let err = '';
     child.stderr.on('data', (d: Buffer) => (err += d.toString()));
     const code = await new Promise<number | null>((r) => child.on('exit', (c) => r(c)));
