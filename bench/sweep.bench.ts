@@ -5,59 +5,41 @@
  * through Ray (scripts/sweep-ray.py on a local two-CPU head node, scripts/ray-local.sh; the head's
  * start-up is not timed: a cluster is already there when one submits to it).
  *
- * For each of them, apart, because this plan's flights are short (~10 ms each) and fixed costs weigh:
+ * For each of them, apart, because this plan's flights are short (~8 ms each) and fixed costs weigh:
  * - end to end: the wall time of the whole command (`quadsim sweep` or the Ray driver), start-up
  *   included, and the runs per second it makes;
  * - start-up: until the first result (the pool: node start, modules, plan, workers; Ray: importing
  *   ray, checking the plan, connecting, until the first shard is back);
- * - steady state (the local pool): runs per second from the 10 % result to the last one, timed in a
- *   process that runs the pool exactly as the CLI does and stamps every result; Ray: runs per second
- *   over its tasks (submitted to the last one back).
- * Each figure is the best of REPEATS runs; the outputs are checked byte-identical. The last line
- * (`bench:sweep summary: …`) is the one to quote. A benchmark, not a test: other load moves it.
+ * - steady state (the local pool): runs per second from the 10 % run to the last one; Ray: runs per
+ *   second over its tasks (submitted to the last one back).
+ * The local pool's figures beyond the wall time come from the CLI's own timeline
+ * (QUADSIM_SWEEP_TIMELINE, src/node/sweep/timeline.ts; bench/sweepTimeline.ts sums it up), in a second
+ * invocation beside each timed one (the marks cost a few ms): when each step happened, each thread's
+ * CPU, and from the CPU times the command's time on free cores, the figure that holds under load.
+ * Each figure is the best of REPEATS runs (the timeline: the median one); the outputs are checked
+ * byte-identical. The last line (`bench:sweep summary: …`) is the one to quote. A benchmark, not a
+ * test: other load moves it.
  */
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { loadavg, tmpdir } from 'node:os';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { fileURLToPath } from 'node:url';
+import { readTimeline, summarizeTimeline, type TimelineSummary } from './sweepTimeline.ts';
 
 const ROOT = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const PLAN = 'sweeps/gust-robustness.json';
 const REPEATS = Number(process.env.BENCH_REPEATS ?? 3);
+const CORES = cpus().length;
 const dir = mkdtempSync(join(tmpdir(), 'quadsim-bench-sweep-'));
 
-/**
- * The stamping process (plain node, as the CLI; a file, since workers inherit node's flags): loads the
- * plan, runs it through runAll and prints, in ms since the process started, when the plan was loaded
- * and when each result came. It imports tsc's lib/node/sweep/ (the bundle's modules are not importable
- * one by one): the same code, unbundled, which only the start-up would tell apart, not timed here.
- */
-const LIB = pathToFileURL(join(ROOT, 'lib/node/sweep/')).href;
-const TIMELINE = `
-const [planPath, jobs, out] = process.argv.slice(2);
-const { readFileSync, writeFileSync } = await import('node:fs');
-const { parsePlanText } = await import('${LIB}plan.js');
-const { Sampler } = await import('${LIB}sampling.js');
-const { runAll } = await import('${LIB}pool.js');
-const { header, row } = await import('${LIB}csv.js');
-const read = (p) => ({ text: readFileSync(p, 'utf8') });
-const plan = parsePlanText(readFileSync(planPath, 'utf8'), planPath, read).value;
-const sampler = new Sampler(plan);
-const loadedMs = performance.now();
-function* specs() {
-  for (let i = 0; i < sampler.runs; i++) yield { index: i, values: sampler.values(i), seed: sampler.turbulenceSeed(i) };
-}
-const atMs = [];
-const lines = [header(plan)];
-await runAll(plan, specs, sampler.runs, Number(jobs), (r) => { atMs.push(performance.now()); lines.push(row(r)); });
-writeFileSync(out, lines.join('\\n') + '\\n');
-console.log(JSON.stringify({ loadedMs, atMs }));
-`;
-
-function run(command: string, args: readonly string[]): { stdout: string; seconds: number } {
+function run(
+  command: string,
+  args: readonly string[],
+  env: Readonly<Record<string, string>> = {},
+): { stdout: string; seconds: number } {
   const t0 = performance.now();
-  const done = spawnSync(command, args, { cwd: ROOT, encoding: 'utf8' });
+  const done = spawnSync(command, args, { cwd: ROOT, encoding: 'utf8', env: { ...process.env, ...env } });
   if (done.status !== 0)
     throw new Error(`${command} ${args.join(' ')}: exit ${String(done.status)}\n${done.stderr}`);
   return { stdout: done.stdout, seconds: (performance.now() - t0) / 1000 };
@@ -90,37 +72,43 @@ const bestOf = (label: string, once: (k: number) => Omit<Figures, 'label'>): Fig
   };
 };
 
-function local(jobs: number): Figures {
-  return bestOf(`--jobs ${jobs}`, (k) => {
+/** `quadsim sweep` as the package's bin runs it (`npm run quadsim`: node's flags of package.json). */
+const sweepArgs = (jobs: number, out: string): string[] => [
+  '--max-semi-space-size=4',
+  'lib/bin/quadsim.js',
+  'sweep',
+  PLAN,
+  '--jobs',
+  String(jobs),
+  '--quiet',
+  '--out',
+  out,
+];
+
+function local(jobs: number): Figures & { timeline: TimelineSummary } {
+  const timelines: TimelineSummary[] = [];
+  const figures = bestOf(`--jobs ${jobs}`, (k) => {
     const out = join(dir, `jobs${jobs}-${k}.csv`);
-    const cli = run('node', [
-      'lib/bin/quadsim.js',
-      'sweep',
-      PLAN,
-      '--jobs',
-      String(jobs),
-      '--quiet',
-      '--out',
-      out,
-    ]);
-    const stamped = join(dir, `jobs${jobs}-${k}-timeline.csv`);
-    const timeline = JSON.parse(run('node', [timelineFile, PLAN, String(jobs), stamped]).stdout) as {
-      loadedMs: number;
-      atMs: number[];
-    };
-    if (readFileSync(stamped, 'utf8') !== readFileSync(out, 'utf8'))
-      throw new Error(`--jobs ${jobs}: the stamped run's results differ from the CLI's`);
-    const at = timeline.atMs;
-    const from = Math.floor(at.length / 10);
-    const steadyS = ((at.at(-1) ?? 0) - (at[from] ?? 0)) / 1000;
+    const cli = run('node', sweepArgs(jobs, out));
+    const file = join(dir, `jobs${jobs}-${k}-timeline.jsonl`);
+    const marked = join(dir, `jobs${jobs}-${k}-timeline.csv`);
+    run('node', sweepArgs(jobs, marked), { QUADSIM_SWEEP_TIMELINE: file });
+    if (readFileSync(marked, 'utf8') !== readFileSync(out, 'utf8'))
+      throw new Error(`--jobs ${jobs}: the timed run's results differ from the CLI's`);
+    const timeline = summarizeTimeline(readTimeline(file), jobs, CORES);
+    timelines.push(timeline);
     return {
-      runs: at.length,
+      runs: timeline.threads.reduce((a, t) => a + t.runs, 0),
       wallS: cli.seconds,
-      firstS: (at[0] ?? NaN) / 1000,
-      steadyRps: (at.length - 1 - from) / steadyS,
+      firstS: timeline.firstResultS,
+      steadyRps: timeline.steadyRps,
       out,
     };
   });
+  const sorted = [...timelines].sort((a, b) => a.freeCoresS - b.freeCoresS);
+  const timeline = sorted[Math.floor(sorted.length / 2)];
+  if (timeline === undefined) throw new Error('no timeline');
+  return { ...figures, timeline };
 }
 
 interface RayTimings {
@@ -165,9 +153,6 @@ const line = (f: Figures): string =>
   `${f.label.padEnd(8)} end to end ${f.wallS.toFixed(2)} s (${(f.runs / f.wallS).toFixed(1)} runs/s), ` +
   `first result at ${f.firstS.toFixed(2)} s, steady state ${f.steadyRps.toFixed(1)} runs/s`;
 
-const timelineFile = join(dir, 'timeline.mjs');
-writeFileSync(timelineFile, TIMELINE);
-run(resolve(ROOT, 'node_modules/.bin/tsc'), ['-p', 'tsconfig.lib.json']);
 run(resolve(ROOT, 'node_modules/.bin/vite'), ['build', '--config', 'vite.cli.config.ts']);
 run('bash', ['scripts/setup-python.sh', '--ray']);
 try {
@@ -176,6 +161,7 @@ try {
   console.log(line(one));
   const two = local(2);
   console.log(line(two));
+  for (const l of [...one.timeline.lines, ...two.timeline.lines]) console.log(l);
   const onRay = ray(one.runs);
   console.log(`${line(onRay)} (Ray tasks)`);
   const t = onRay.timings;
@@ -191,11 +177,14 @@ try {
   const steady = two.steadyRps / one.steadyRps;
   const rayTasks = onRay.steadyRps / (two.runs / two.wallS);
   const rayWhole = two.wallS / onRay.wallS;
+  const free1 = one.timeline.freeCoresS;
+  const free2 = two.timeline.freeCoresS;
   console.log(
     `bench:sweep summary: ${PLAN} (${String(one.runs)} runs), load average ${load.join(' ')} at start, best of ${String(REPEATS)}: ` +
       `--jobs 1 ${one.wallS.toFixed(2)} s, --jobs 2 ${two.wallS.toFixed(2)} s end to end (${endToEnd.toFixed(2)} ×, target ≥ 1.8 × ${endToEnd >= 1.8 ? 'met' : 'MISSED'}); ` +
       `steady state ${one.steadyRps.toFixed(1)} → ${two.steadyRps.toFixed(1)} runs/s (${steady.toFixed(2)} ×); ` +
       `first result at ${one.firstS.toFixed(2)} / ${two.firstS.toFixed(2)} s; ` +
+      `on ${String(CORES)} free cores from the CPU times ${free1.toFixed(2)} / ${free2.toFixed(2)} s (${(free1 / free2).toFixed(2)} ×); ` +
       `Ray tasks ${onRay.steadyRps.toFixed(1)} runs/s = ${rayTasks.toFixed(2)} of --jobs 2 end to end (target ≥ 0.85 ${rayTasks >= 0.85 ? 'met' : 'MISSED'}), ` +
       `Ray driver end to end ${onRay.wallS.toFixed(2)} s = ${rayWhole.toFixed(2)} of --jobs 2`,
   );

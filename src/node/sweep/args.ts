@@ -5,6 +5,7 @@
  */
 import { parseArgs } from 'node:util';
 import { defaultJobs, MAX_JOBS, WorkerThreads } from './threads.ts';
+import { mark } from './timeline.ts';
 
 export const SWEEP_USAGE = [
   'usage: quadsim sweep <plan.json> [--jobs N] [--shard K/N] [--out results.csv] [--report report.html] [--runs-dir DIR] [--only I] [--quiet]',
@@ -105,6 +106,7 @@ export function workersFor(read: ReturnType<typeof readSweepArgs>): number {
  */
 export function startWorkersFor(argv: readonly string[]): WorkerThreads | undefined {
   if (argv[0] === 'merge' || argv[0] === 'report') return undefined;
+  mark('sweep: options read');
   const workers = workersFor(readSweepArgs(argv));
   return workers > 0 ? new WorkerThreads(workers) : undefined;
 }

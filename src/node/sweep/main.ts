@@ -20,6 +20,9 @@ import { buildReport } from './report.ts';
 import { buildRun, type RunSpec } from './runs.ts';
 import { Sampler, shardRange } from './sampling.ts';
 import { WorkerThreads } from './threads.ts';
+import { mark, markThreads } from './timeline.ts';
+
+mark('sweep: modules loaded');
 
 const fail = (problems: readonly string[], code = 2): number => {
   process.stderr.write(`${problems.join('\n')}\n`);
@@ -90,6 +93,7 @@ async function flyPlan(
 ): Promise<number> {
   const plan = loadPlan(planPath, problems);
   if (plan === undefined || problems.length > 0) return fail(problems);
+  mark('plan read');
 
   const sampler = new Sampler(plan);
   if (only !== undefined && only >= sampler.runs)
@@ -101,6 +105,7 @@ async function flyPlan(
       "plan: run 0's scene (its parameters set) is not a valid scene:",
       ...first.error.map((p) => `  ${p.path}: ${p.message}`),
     ]);
+  mark("run 0's scene checked");
 
   const range =
     only !== undefined ? { start: only, end: only + 1 } : shardRange(sampler.runs, shard.k, shard.n);
@@ -142,6 +147,7 @@ async function flyPlan(
       },
       threads,
     );
+    mark('all results');
   } finally {
     progress?.finish();
     if (stream !== process.stdout) await new Promise<void>((resolve) => stream.end(resolve));
@@ -154,10 +160,13 @@ async function flyPlan(
       return fail([`cannot write ${outPath}: ${e instanceof Error ? e.message : String(e)}`], 1);
     }
   }
+  mark('results written');
   if (report !== undefined) {
     const problem = writeWhole(report, buildReport(plan, `${kept.join('\n')}\n`));
     if (problem !== undefined) return fail([problem], 1);
+    mark('report written');
   }
+  markThreads();
   return 0;
 }
 

@@ -10,6 +10,7 @@
 import type { Plan } from './plan.ts';
 import { executeRun, type RunResult, type RunSpec } from './runs.ts';
 import { BATCHES_PER_WORKER, WorkerThreads } from './threads.ts';
+import { mark } from './timeline.ts';
 
 export { defaultJobs } from './threads.ts';
 
@@ -136,8 +137,10 @@ export async function runAll(
       }
       fillWorkers();
       if (workerBatches === 0) break;
+      mark('CLI thread: waits for a worker');
       await new Promise<void>((resolve) => (wake = resolve));
       wake = undefined;
+      mark('CLI thread: woken');
     }
     if (failures.length > 0) throw failures[0];
   } finally {

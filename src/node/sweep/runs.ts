@@ -8,6 +8,7 @@ import { fly } from './flight.ts';
 import { computeMetrics } from './metrics.ts';
 import { setAtPath } from './paths.ts';
 import type { Plan } from './plan.ts';
+import { mark } from './timeline.ts';
 
 export type RunStatus = 'ok' | 'crashed' | 'timeout' | 'invalid';
 
@@ -52,6 +53,12 @@ export function gustAtS(scene: unknown): number | undefined {
 }
 
 export function executeRun(plan: Plan, spec: RunSpec): RunResult {
+  const result = measureRun(plan, spec);
+  mark('run', spec.index);
+  return result;
+}
+
+function measureRun(plan: Plan, spec: RunSpec): RunResult {
   const { scene, scriptText } = buildRun(plan, spec.values);
   const none = plan.metrics.map(() => undefined);
   const flight = fly({

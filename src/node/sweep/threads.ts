@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import Tinypool from 'tinypool';
 import type { Plan } from './plan.ts';
 import type { RunResult, RunSpec } from './runs.ts';
+import { mark } from './timeline.ts';
 
 /** What a worker is given: the plan and the runs of one batch. */
 export interface WorkerBatch {
@@ -49,6 +50,7 @@ export class WorkerThreads {
 
   constructor(count: number) {
     this.count = count;
+    mark('pool: starting');
     this.#pool = new Tinypool({
       filename: workerEntry(),
       minThreads: count,
@@ -56,6 +58,7 @@ export class WorkerThreads {
       concurrentTasksPerWorker: BATCHES_PER_WORKER,
       idleTimeout: 1000,
     });
+    mark('pool: started');
   }
 
   /** The results of one batch's runs, in the batch's order. */

@@ -4,7 +4,13 @@
  */
 import { executeRun, type RunResult } from './runs.ts';
 import type { WorkerBatch } from './threads.ts';
+import { flushTimeline, mark } from './timeline.ts';
+
+mark('worker: modules loaded');
 
 export default function runBatch({ plan, specs }: WorkerBatch): RunResult[] {
-  return specs.map((spec) => executeRun(plan, spec));
+  mark('worker: batch received');
+  const results = specs.map((spec) => executeRun(plan, spec));
+  flushTimeline();
+  return results;
 }
