@@ -55,6 +55,86 @@ export interface FlightRecord {
   readonly timedOut: boolean;
 }
 
+type Reply = FlightRecord['replies'][number];
+type FlightEvent = FlightRecord['events'][number];
+
+/**
+ * Moves the simulation's new replies and events into the record's lists. A module function, not a
+ * closure made per run: optimised code of `fly` calls one function, where a new closure each run was
+ * a new call target, which threw `fly`'s optimised code away on the second run (V8's --trace-deopt:
+ * "wrong call target") and compiled it again in every thread.
+ */
+function flush(sim: Simulation, replies: Reply[], events: FlightEvent[]): void {
+  for (const r of sim.takeReplies()) replies.push({ timeS: r.timeS, id: r.id, reply: r.reply });
+  for (const e of sim.takeEvents()) events.push({ timeS: e.timeS, kind: e.kind, droneId: e.droneId });
+}
+
+/** A run's stepping limits, in physics steps (see FlightInput). */
+interface StepLimits {
+  readonly stepsPerSample: number;
+  readonly totalSteps: number | undefined;
+  readonly maxSteps: number;
+  readonly settleSteps: number;
+}
+
+/** The record's buffers that the stepping fills. */
+interface Recording {
+  readonly timesS: Float64Array;
+  readonly samples: Float64Array;
+  readonly replies: Reply[];
+  readonly events: FlightEvent[];
+}
+
+/**
+ * The stepping loop of a run, apart from its set-up and its record (fly). V8 optimises this hot
+ * function with the type feedback of its own first run: inside `fly`, whose set-up ran once before
+ * feedback was collected, the optimised code was thrown away on the second run ("insufficient type
+ * feedback") and the whole flight compiled again, in every thread (--trace-deopt).
+ */
+function stepRun(
+  sim: Simulation,
+  runner: ScriptRunner,
+  probe: Probe,
+  { stepsPerSample, totalSteps, maxSteps, settleSteps }: StepLimits,
+  { timesS, samples, replies, events }: Recording,
+): { count: number; scriptDoneS: number | undefined; timedOut: boolean } {
+  const n = probe.droneCount;
+  const capacity = timesS.length;
+  let count = 0;
+  let step = 0;
+  let settledAt: number | undefined;
+  let scriptDoneS: number | undefined;
+  let timedOut = false;
+  for (;;) {
+    runner.poll();
+    flush(sim, replies, events);
+    if (scriptDoneS === undefined && runner.done) scriptDoneS = sim.timeS;
+    if (step % stepsPerSample === 0 && count < capacity) {
+      probe.capture();
+      timesS[count] = sim.timeS;
+      for (let i = 0; i < n; i++) {
+        const o = (count * n + i) * SAMPLE_STRIDE;
+        probe.kinematics(i, samples, o);
+        probe.setpoint(i, samples, o + 6);
+      }
+      count++;
+    }
+    if (totalSteps !== undefined) {
+      if (step >= totalSteps) break;
+    } else {
+      if (settledAt === undefined && runner.done && sim.idle) settledAt = step;
+      if (settledAt !== undefined && step >= settledAt + settleSteps) break;
+      if (step >= maxSteps) {
+        timedOut = settledAt === undefined;
+        break;
+      }
+    }
+    sim.step();
+    step++;
+  }
+  return { count, scriptDoneS, timedOut };
+}
+
 /** Flies one run; the error lists the scene's and the script's problems (nothing was flown). */
 export function fly(input: FlightInput): { ok: true; value: FlightRecord } | { ok: false; error: string[] } {
   const scene = parseScene(input.scene);
@@ -87,48 +167,19 @@ export function fly(input: FlightInput): { ok: true; value: FlightRecord } | { o
   const capacity = Math.floor((totalSteps ?? maxSteps) / stepsPerSample) + 2;
   const timesS = new Float64Array(capacity);
   const samples = new Float64Array(capacity * n * SAMPLE_STRIDE);
-  const replies: { timeS: number; id: string; reply: string }[] = [];
-  const events: { timeS: number; kind: SimEventKind; droneId: string }[] = [];
+  const replies: Reply[] = [];
+  const events: FlightEvent[] = [];
   probe.capture();
   const batteryStartPercent = Array.from({ length: n }, (_, i) => probe.batteryPercent(i));
 
-  let count = 0;
-  let step = 0;
-  let settledAt: number | undefined;
-  let scriptDoneS: number | undefined;
-  let timedOut = false;
-  const flush = (): void => {
-    for (const r of sim.takeReplies()) replies.push({ timeS: r.timeS, id: r.id, reply: r.reply });
-    for (const e of sim.takeEvents()) events.push({ timeS: e.timeS, kind: e.kind, droneId: e.droneId });
-  };
-  for (;;) {
-    runner.poll();
-    flush();
-    if (scriptDoneS === undefined && runner.done) scriptDoneS = sim.timeS;
-    if (step % stepsPerSample === 0 && count < capacity) {
-      probe.capture();
-      timesS[count] = sim.timeS;
-      for (let i = 0; i < n; i++) {
-        const o = (count * n + i) * SAMPLE_STRIDE;
-        probe.kinematics(i, samples, o);
-        probe.setpoint(i, samples, o + 6);
-      }
-      count++;
-    }
-    if (totalSteps !== undefined) {
-      if (step >= totalSteps) break;
-    } else {
-      if (settledAt === undefined && runner.done && sim.idle) settledAt = step;
-      if (settledAt !== undefined && step >= settledAt + settleSteps) break;
-      if (step >= maxSteps) {
-        timedOut = settledAt === undefined;
-        break;
-      }
-    }
-    sim.step();
-    step++;
-  }
-  flush();
+  const { count, scriptDoneS, timedOut } = stepRun(
+    sim,
+    runner,
+    probe,
+    { stepsPerSample, totalSteps, maxSteps, settleSteps },
+    { timesS, samples, replies, events },
+  );
+  flush(sim, replies, events);
   probe.capture();
   return {
     ok: true,
