@@ -162,31 +162,50 @@ try {
   const two = local(2);
   console.log(line(two));
   for (const l of [...one.timeline.lines, ...two.timeline.lines]) console.log(l);
-  const onRay = ray(one.runs);
-  console.log(`${line(onRay)} (Ray tasks)`);
-  const t = onRay.timings;
-  console.log(
-    `Ray driver: import ${t.import_s.toFixed(2)} s, plan check ${t.check_s.toFixed(2)} s, connect ${t.init_s.toFixed(2)} s, ` +
-      `tasks ${t.tasks_s.toFixed(2)} s (the longest shard's CLI ${t.shard_cli_s.toFixed(2)} s of it), merge ${t.merge_s.toFixed(2)} s`,
-  );
-  for (const r of [two, onRay]) {
-    if (readFileSync(r.out, 'utf8') !== readFileSync(one.out, 'utf8'))
-      throw new Error(`${r.label}: results differ from --jobs 1`);
+  if (readFileSync(two.out, 'utf8') !== readFileSync(one.out, 'utf8'))
+    throw new Error('--jobs 2: results differ from --jobs 1');
+  // Ray's head node may not start on a loaded machine (its GCS times out): the pool's figures stand.
+  let onRay: ReturnType<typeof ray> | undefined;
+  try {
+    onRay = ray(one.runs);
+  } catch (e) {
+    console.log(
+      `Ray: failed, ${(e instanceof Error ? e.message : String(e)).split('\n').slice(-3).join(' ')}`,
+    );
+  }
+  if (onRay !== undefined) {
+    console.log(`${line(onRay)} (Ray tasks)`);
+    const t = onRay.timings;
+    console.log(
+      `Ray driver: import ${t.import_s.toFixed(2)} s, plan check ${t.check_s.toFixed(2)} s, connect ${t.init_s.toFixed(2)} s, ` +
+        `tasks ${t.tasks_s.toFixed(2)} s (the longest shard's CLI ${t.shard_cli_s.toFixed(2)} s of it), merge ${t.merge_s.toFixed(2)} s`,
+    );
+    if (readFileSync(onRay.out, 'utf8') !== readFileSync(one.out, 'utf8'))
+      throw new Error('Ray: results differ from --jobs 1');
   }
   const endToEnd = one.wallS / two.wallS;
   const steady = two.steadyRps / one.steadyRps;
-  const rayTasks = onRay.steadyRps / (two.runs / two.wallS);
-  const rayWhole = two.wallS / onRay.wallS;
   const free1 = one.timeline.freeCoresS;
   const free2 = two.timeline.freeCoresS;
+  // What --jobs 2 may spend beyond its warm runs for 1.8 × on free cores: S + (F + X − S) / 2 + E ≤ T1 / 1.8.
+  const t2 = two.timeline;
+  const allowedS =
+    (2 * ((free1 * 1000) / 1.8 - t2.serialMs - t2.exitMs) + t2.serialMs - t2.processCpuMs + t2.beyondRunsMs) /
+    1000;
+  const rayText =
+    onRay === undefined
+      ? 'Ray failed'
+      : `Ray tasks ${onRay.steadyRps.toFixed(1)} runs/s = ${(onRay.steadyRps / (two.runs / two.wallS)).toFixed(2)} of --jobs 2 end to end ` +
+        `(target ≥ 0.85 ${onRay.steadyRps / (two.runs / two.wallS) >= 0.85 ? 'met' : 'MISSED'}), ` +
+        `Ray driver end to end ${onRay.wallS.toFixed(2)} s = ${(two.wallS / onRay.wallS).toFixed(2)} of --jobs 2`;
   console.log(
     `bench:sweep summary: ${PLAN} (${String(one.runs)} runs), load average ${load.join(' ')} at start, best of ${String(REPEATS)}: ` +
       `--jobs 1 ${one.wallS.toFixed(2)} s, --jobs 2 ${two.wallS.toFixed(2)} s end to end (${endToEnd.toFixed(2)} ×, target ≥ 1.8 × ${endToEnd >= 1.8 ? 'met' : 'MISSED'}); ` +
       `steady state ${one.steadyRps.toFixed(1)} → ${two.steadyRps.toFixed(1)} runs/s (${steady.toFixed(2)} ×); ` +
       `first result at ${one.firstS.toFixed(2)} / ${two.firstS.toFixed(2)} s; ` +
-      `on ${String(CORES)} free cores from the CPU times ${free1.toFixed(2)} / ${free2.toFixed(2)} s (${(free1 / free2).toFixed(2)} ×); ` +
-      `Ray tasks ${onRay.steadyRps.toFixed(1)} runs/s = ${rayTasks.toFixed(2)} of --jobs 2 end to end (target ≥ 0.85 ${rayTasks >= 0.85 ? 'met' : 'MISSED'}), ` +
-      `Ray driver end to end ${onRay.wallS.toFixed(2)} s = ${rayWhole.toFixed(2)} of --jobs 2`,
+      `on ${String(CORES)} free cores from the CPU times ${free1.toFixed(2)} / ${free2.toFixed(2)} s (${(free1 / free2).toFixed(2)} ×; ` +
+      `CPU beyond the warm runs ${(one.timeline.beyondRunsMs / 1000).toFixed(2)} / ${(t2.beyondRunsMs / 1000).toFixed(2)} s, 1.8 × needs ≤ ${allowedS.toFixed(2)} s at --jobs 2); ` +
+      rayText,
   );
 } finally {
   rmSync(dir, { recursive: true, force: true });

@@ -47,6 +47,10 @@ export interface TimelineSummary {
   readonly parallelMs: number;
   readonly exitMs: number;
   readonly freeCoresS: number;
+  /** CPU of one warm run, ms (the threads' warm runs, weighted by their runs). */
+  readonly warmRunMs: number;
+  /** The process's CPU beyond its runs at the warm rate, ms: start-up, JIT warm-up, compiler and GC threads, pool. */
+  readonly beyondRunsMs: number;
   /** Runs per second from the 10 % run to the last (wall). */
   readonly steadyRps: number;
   /** When the first run was done, s since the process started. */
@@ -166,9 +170,18 @@ export function summarizeTimeline(all: readonly TimelineLine[], jobs: number, co
       ? `  on free cores: ≈ the CLI thread's CPU = ${(freeMs / 1000).toFixed(2)} s`
       : `  on ${String(cores)} free cores: ≈ S ${fmt(serialMs)} (CLI thread to the pool's start) + P ${fmt(parallelMs)} / ${String(Math.min(jobs, cores))} + E ${fmt(exitMs)} (exit) = ${(freeMs / 1000).toFixed(2)} s`,
   ];
+  const perThread = [mainSummary, ...workers];
+  const runs = perThread.reduce((a, t) => a + t.runs, 0);
+  const warmRunMs = perThread.reduce((a, t) => a + (t.runs > 1 ? t.warmRunMs * t.runs : 0), 0) / runs;
+  const beyondRunsMs = snapshot.processCpuMs - runs * warmRunMs;
+  lines.push(
+    `  CPU beyond ${String(runs)} warm runs: ${fmt(beyondRunsMs)} ms (${(beyondRunsMs / warmRunMs).toFixed(0)} warm runs' worth)`,
+  );
   return {
     jobs,
     lines,
+    warmRunMs,
+    beyondRunsMs,
     threads: [mainSummary, ...workers],
     helpersCpuMs,
     processCpuMs: snapshot.processCpuMs,
