@@ -2,26 +2,18 @@
  * Fixed-step classical Runge–Kutta (RK4) integration of every drone's rigid-body state (fleet.ts).
  * Inputs (rotor commands, air velocity, density, thrust factors) are held over the step: the
  * zero-order hold between the 20 ms controller and the physics step (default 1 ms). One loop over the
- * drones; each drone's four stages run back to back on scratch shared by all drones, which stays in
- * the CPU's first-level cache (stage-major order over all drones would stream 5 scratch vectors per
- * drone through memory instead). Allocates nothing.
+ * drones: each drone's rotor speeds (the motor lag) and rotor block, then its four RK4 stages back to
+ * back on locals (dynamics.ts `rigidStep`: no stage vectors). Allocates nothing.
  */
-import { derivativeAt } from './dynamics.ts';
+import { rigidStep, STEP_DT, STEP_HALF, STEP_SIXTH } from './dynamics.ts';
 import { prepareRotors, R_ACCELERATION, R_END, R_SPEED, ROTOR_BLOCK } from './rotorBlock.ts';
 import { MOTOR_LAG_ENTRIES, type Fleet } from './fleet.ts';
-import { QW, QX, QY, QZ, ROTOR0, STATE_SIZE } from './state.ts';
+import { ROTOR0, STATE_SIZE } from './state.ts';
 
-/** The rigid-body part of the state (the rotor speeds after it are set by `rotorSpeeds`, not integrated). */
-const RIGID = ROTOR0;
-
-/** Magnitudes below this are physically zero in every state entry (m, m/s, rad/s, quaternion). */
-const TINY = 1e-30;
-
-const _k1 = new Float64Array(STATE_SIZE);
-const _k2 = new Float64Array(STATE_SIZE);
-const _k3 = new Float64Array(STATE_SIZE);
-const _k4 = new Float64Array(STATE_SIZE);
-const _stage = new Float64Array(STATE_SIZE);
+/** The step `rigidStep` runs: dt, dt/2, dt/6 (`STEP_DT` …), set once per `integrateFleet`. */
+const _step = new Float64Array(3);
+/** Unused by `rigidStep`'s full step (its derivative-only mode writes there). */
+const _unused = new Float64Array(STATE_SIZE);
 
 /**
  * Advances every drone `d` in [fromDrone, toDrone) (default: all) with `fleet.integrate[d] === 1` by
@@ -38,50 +30,27 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
   const factors = fleet.rotorThrustFactor;
   const models = fleet.models;
   const gravity = fleet.gravityMps2;
-  const k1 = _k1;
-  const k2 = _k2;
-  const k3 = _k3;
-  const k4 = _k4;
-  const stage = _stage;
+  const integrate = fleet.integrate;
+  const step = _step;
+  const unused = _unused;
   fleet.stepS = dtS;
-  const half = 0.5 * dtS;
-  const sixth = dtS / 6;
+  step[STEP_DT] = dtS;
+  step[STEP_HALF] = 0.5 * dtS;
+  step[STEP_SIXTH] = dtS / 6;
   const end = toDrone < fleet.count ? toDrone : fleet.count;
   for (let d = fromDrone > 0 ? fromDrone : 0; d < end; d++) {
     const m = models[d];
-    if (fleet.integrate[d] !== 1 || m === undefined) continue;
+    if (integrate[d] !== 1 || m === undefined) continue;
     const so = d * STATE_SIZE;
     const bo = d * ROTOR_BLOCK;
     rotorSpeeds(fleet, d);
     prepareRotors(blocks, bo, m, density, factors, d);
-    derivativeAt(state, so, blocks, bo, m, air, density, gravity, d, k1);
-    for (let i = 0; i < RIGID; i++) stage[i] = (state[so + i] ?? 0) + half * (k1[i] ?? 0);
-    derivativeAt(stage, 0, blocks, bo, m, air, density, gravity, d, k2);
-    for (let i = 0; i < RIGID; i++) stage[i] = (state[so + i] ?? 0) + half * (k2[i] ?? 0);
-    derivativeAt(stage, 0, blocks, bo, m, air, density, gravity, d, k3);
-    for (let i = 0; i < RIGID; i++) stage[i] = (state[so + i] ?? 0) + dtS * (k3[i] ?? 0);
-    derivativeAt(stage, 0, blocks, bo, m, air, density, gravity, d, k4);
-    for (let i = 0; i < RIGID; i++) {
-      const next =
-        (state[so + i] ?? 0) + sixth * ((k1[i] ?? 0) + 2 * (k2[i] ?? 0) + 2 * (k3[i] ?? 0) + (k4[i] ?? 0));
-      // Flush what decays towards zero (a still drone's rates) before it becomes subnormal: subnormal
-      // arithmetic is many times slower on common CPUs.
-      state[so + i] = next > TINY || next < -TINY ? next : 0;
-    }
+    rigidStep(state, so, blocks, bo, m, air, density, gravity, d, step, 4, unused);
     const eo = bo + R_END;
     state[so + ROTOR0] = blocks[eo] ?? 0;
     state[so + ROTOR0 + 1] = blocks[eo + 1] ?? 0;
     state[so + ROTOR0 + 2] = blocks[eo + 2] ?? 0;
     state[so + ROTOR0 + 3] = blocks[eo + 3] ?? 0;
-    const w = state[so + QW] ?? 1;
-    const x = state[so + QX] ?? 0;
-    const y = state[so + QY] ?? 0;
-    const z = state[so + QZ] ?? 0;
-    const norm = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
-    state[so + QW] = w * norm;
-    state[so + QX] = x * norm;
-    state[so + QY] = y * norm;
-    state[so + QZ] = z * norm;
   }
 }
 
