@@ -8,6 +8,7 @@
 import { rigidStep, STEP_DT, STEP_HALF, STEP_SIXTH } from './dynamics.ts';
 import { prepareRotors, R_ACCELERATION, R_END, R_SPEED, ROTOR_BLOCK } from './rotorBlock.ts';
 import { MOTOR_LAG_ENTRIES, type Fleet } from './fleet.ts';
+import type { VehicleModel } from './model.ts';
 import { ROTOR0, STATE_SIZE } from './state.ts';
 
 /** The step `rigidStep` runs: dt, dt/2, dt/6 (`STEP_DT` …), set once per `integrateFleet`. */
@@ -31,6 +32,8 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
   const models = fleet.models;
   const gravity = fleet.gravityMps2;
   const integrate = fleet.integrate;
+  const command = fleet.rotorCommandRadPerS;
+  const lag = fleet.motorLag;
   const step = _step;
   const unused = _unused;
   fleet.stepS = dtS;
@@ -43,7 +46,7 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
     if (integrate[d] !== 1 || m === undefined) continue;
     const so = d * STATE_SIZE;
     const bo = d * ROTOR_BLOCK;
-    rotorSpeeds(fleet, d);
+    rotorSpeeds(m, step, command, state, blocks, lag, d);
     prepareRotors(blocks, bo, m, density, factors, d);
     rigidStep(state, so, blocks, bo, m, air, density, gravity, d, step, 4, unused);
     const eo = bo + R_END;
@@ -60,12 +63,17 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
  * the step's mean speed is ω_cmd + (ω0 − ω_cmd)·(τ/dt)·(1 − e^(−dt/τ)) and its mean acceleration
  * (ω(dt) − ω0)/dt. Explicit RK4 on the lag itself would diverge for τ below about a third of the step.
  */
-function rotorSpeeds(fleet: Fleet, d: number): void {
-  const dtS = fleet.stepS;
-  const tauS = fleet.models[d]?.motorTimeConstantS ?? 0;
-  const b = fleet.rotorBlocks;
+function rotorSpeeds(
+  m: VehicleModel,
+  step: Float64Array,
+  command: Float64Array,
+  state: Float64Array,
+  b: Float64Array,
+  lag: Float64Array,
+  d: number,
+): void {
+  const tauS = m.motorTimeConstantS;
   const bo = d * ROTOR_BLOCK;
-  const command = fleet.rotorCommandRadPerS;
   const co = 4 * d;
   if (!(tauS > 0)) {
     for (let i = 0; i < 4; i++) {
@@ -76,7 +84,7 @@ function rotorSpeeds(fleet: Fleet, d: number): void {
     }
     return;
   }
-  const lag = fleet.motorLag;
+  const dtS = step[STEP_DT] ?? 0;
   const lo = MOTOR_LAG_ENTRIES * d;
   if (tauS !== lag[lo] || dtS !== lag[lo + 1]) {
     // e^(−dt/τ) and (τ/dt)·(1 − e^(−dt/τ)) are constants of the airframe and the step.
@@ -90,7 +98,6 @@ function rotorSpeeds(fleet: Fleet, d: number): void {
   const decay = lag[lo + 2] ?? 0;
   const ratio = lag[lo + 3] ?? 0;
   const remainder = lag[lo + 4] ?? 0;
-  const state = fleet.state;
   const ro = d * STATE_SIZE + ROTOR0;
   for (let i = 0; i < 4; i++) {
     const c = command[co + i] ?? 0;
