@@ -122,6 +122,10 @@ export function rigidStep(
   const centreX = m.centreX;
   const centreY = m.centreY;
   const centreZ = m.centreZ;
+  // Without a CoG offset the drag has no moment, and without side thrust the body-frame air is unused
+  // (then only the zeros those terms would add are skipped: the same values).
+  const offCentre = centreX !== 0 || centreY !== 0 || centreZ !== 0;
+  const bodyAir = sideOn || offCentre;
   const invMass = 1 / m.massKg;
   const jx = m.jx;
   const jy = m.jy;
@@ -185,9 +189,8 @@ export function rigidStep(
     const ax = windX - vx;
     const ay = windY - vy;
     const az = windZ - vz;
-    const abx = r00 * ax + r10 * ay + r20 * az;
-    const aby = r01 * ax + r11 * ay + r21 * az;
-    const abz = r02 * ax + r12 * ay + r22 * az;
+    const abx = bodyAir ? r00 * ax + r10 * ay + r20 * az : 0;
+    const aby = bodyAir ? r01 * ax + r11 * ay + r21 * az : 0;
 
     let fx = stillFx;
     let fy = stillFy;
@@ -241,18 +244,25 @@ export function rigidStep(
     mx -= q * rotorMomentum;
     my += p * rotorMomentum;
 
-    // Body drag at the geometric centre (paper eq. 13), body frame.
-    const dbx = dragK * abx;
-    const dby = dragK * aby;
-    const dbz = dragK * abz;
-    mx += centreY * dbz - centreZ * dby;
-    my += centreZ * dbx - centreX * dbz;
-    mz += centreX * dby - centreY * dbx;
+    if (offCentre) {
+      // Body drag at the geometric centre (paper eq. 13), body frame: its moment about the CoG.
+      const abz = r02 * ax + r12 * ay + r22 * az;
+      const dbx = dragK * abx;
+      const dby = dragK * aby;
+      const dbz = dragK * abz;
+      mx += centreY * dbz - centreZ * dby;
+      my += centreZ * dbx - centreX * dbz;
+      mz += centreX * dby - centreY * dbx;
+    }
 
-    // Translational acceleration, world (paper eqs. 14–16).
-    const dvx = (r00 * fx + r01 * fy + r02 * fz + dragK * ax) * invMass;
-    const dvy = (r10 * fx + r11 * fy + r12 * fz + dragK * ay) * invMass;
-    const dvz = (r20 * fx + r21 * fy + r22 * fz + dragK * az) * invMass - g;
+    // Translational acceleration, world (paper eqs. 14–16); without side thrust the rotor force is
+    // along body z only (fx = fy = 0).
+    const tx = sideOn ? r00 * fx + r01 * fy + r02 * fz : r02 * fz;
+    const ty = sideOn ? r10 * fx + r11 * fy + r12 * fz : r12 * fz;
+    const tz = sideOn ? r20 * fx + r21 * fy + r22 * fz : r22 * fz;
+    const dvx = (tx + dragK * ax) * invMass;
+    const dvy = (ty + dragK * ay) * invMass;
+    const dvz = (tz + dragK * az) * invMass - g;
 
     // Quaternion kinematics q̇ = ½·q ⊗ (0, Ω) (the paper's eq. 2 without its singularity).
     const dqw = -0.5 * (qx * p + qy * q + qz * r);
