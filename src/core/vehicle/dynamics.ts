@@ -133,6 +133,22 @@ export function rigidStep(
   const jzy = jz - jy;
   const jxz = jx - jz;
   const jyx = jy - jx;
+  // With side thrust: the step's edgewise-lift gains, and the Table 1 column whose rotor sums are in
+  // the locals below (`columnSums`; NaN: none yet).
+  const liftLimit = sideOn ? (b[bo + R_LIFT_LIMIT] ?? 0) : 0;
+  const liftGain = sideOn ? (b[bo + R_LIFT_GAIN] ?? 0) : 0;
+  const liftGainX = sideOn ? (b[bo + R_LIFT_GAIN + 1] ?? 0) : 0;
+  const liftGainY = sideOn ? (b[bo + R_LIFT_GAIN + 2] ?? 0) : 0;
+  let sumsColumn = Number.NaN;
+  let sumsExact = false;
+  let sideA = 0;
+  let sideB = 0;
+  let sideZA = 0;
+  let sideZB = 0;
+  let sideXA = 0;
+  let sideXB = 0;
+  let sideYA = 0;
+  let sideYB = 0;
   const dt = step[STEP_DT] ?? 0;
   const half = step[STEP_HALF] ?? 0;
   const sixth = step[STEP_SIXTH] ?? 0;
@@ -206,22 +222,34 @@ export function rigidStep(
       // Every rotor sees the same in-plane airspeed: find its place among Table 1's columns once.
       const column = sideThrustColumn(inPlane);
       const fraction = inPlane - column;
-      if (b[bo + R_COLUMN] !== column) columnSums(b, bo, m, column);
-      if (inPlane <= (b[bo + R_LIFT_LIMIT] ?? 0) && b[bo + R_COLUMN_EXACT] === 1) {
+      if (column !== sumsColumn) {
+        if (b[bo + R_COLUMN] !== column) columnSums(b, bo, m, column);
+        const o = bo + R_COLUMN_SUMS;
+        sumsColumn = column;
+        sumsExact = b[bo + R_COLUMN_EXACT] === 1;
+        sideA = b[o] ?? 0;
+        sideB = b[o + 1] ?? 0;
+        sideZA = b[o + 2] ?? 0;
+        sideZB = b[o + 3] ?? 0;
+        sideXA = b[o + 4] ?? 0;
+        sideXB = b[o + 5] ?? 0;
+        sideYA = b[o + 6] ?? 0;
+        sideYB = b[o + 7] ?? 0;
+      }
+      if (inPlane <= liftLimit && sumsExact) {
         // The rotor-only parts summed once per step (`prepareRotors`, `columnSums`): per stage, a few
         // products instead of each rotor's interpolation and gain (the same sums, in another order).
-        const o = bo + R_COLUMN_SUMS;
-        const side = (b[o] ?? 0) + (b[o + 1] ?? 0) * fraction;
-        const sideZ = (b[o + 2] ?? 0) + (b[o + 3] ?? 0) * fraction;
-        const sideX = (b[o + 4] ?? 0) + (b[o + 5] ?? 0) * fraction;
-        const sideY = (b[o + 6] ?? 0) + (b[o + 7] ?? 0) * fraction;
+        const side = sideA + sideB * fraction;
+        const sideZ = sideZA + sideZB * fraction;
+        const sideX = sideXA + sideXB * fraction;
+        const sideY = sideYA + sideYB * fraction;
         const v2 = inPlane * inPlane;
         fx = side * ux;
         fy = side * uy;
-        fz += v2 * (b[bo + R_LIFT_GAIN] ?? 0);
+        fz += v2 * liftGain;
         // Arm moments R_i × F_i of the side forces and the extra lift (paper eq. 7).
-        mx += v2 * (b[bo + R_LIFT_GAIN + 1] ?? 0) - sideZ * uy;
-        my += v2 * (b[bo + R_LIFT_GAIN + 2] ?? 0) + sideZ * ux;
+        mx += v2 * liftGainX - sideZ * uy;
+        my += v2 * liftGainY + sideZ * ux;
         mz += sideX * uy - sideY * ux;
       } else {
         // Past the advance-ratio cap (tens of m/s) or a clipped rotor: each rotor on its own.
