@@ -22,11 +22,11 @@ export const R_ACCELERATION = 4;
 export const R_THRUST = 8;
 /** Counter-torque about body z, signed by spin, (ρ/ρ0)·K_Q·ω², N·m (paper eq. 12) (4). */
 export const R_TORQUE = 12;
-/** 1 / (ω·R_prop), s/m (0 for a stopped rotor), for the advance ratio (4). */
+/** 1 / (ω·R_prop), s/m (0 for a stopped rotor), for the advance ratio (4; set only with side thrust). */
 export const R_INVERSE_TIP_SPEED = 16;
 /** The rotor sums of this step with the side thrust off (layout `FX` … `H` below) (7). */
 export const R_SUMS = 20;
-/** Side thrust at 0 … 5 m/s per rotor, scaled by ρ/ρ0 and the airframe's factor, N (Table 1) (4 × 6). */
+/** Side thrust at 0 … 5 m/s per rotor, scaled by ρ/ρ0 and the airframe's factor, N (Table 1) (4 × 6; set only with side thrust). */
 export const R_SIDE_COLUMNS = 27;
 /** What the block was last prepared from: speeds (4), accelerations (4), ρ/ρ0 (1), thrust factors (4). */
 export const R_KEY = R_SIDE_COLUMNS + 4 * SIDE_THRUST_COLUMNS;
@@ -111,6 +111,8 @@ export function prepareRotors(
     // of the block depends on the speeds and the density alone and stays.
     if (sameRotors) continue;
     b[bo + R_TORQUE + i] = (m.spin[i] ?? 0) * densityRatio * m.torqueCoefficient * w * w;
+    // The side-thrust columns and tip speeds are read only with the side thrust on.
+    if (m.sideThrustScale === 0) continue;
     const offset = bo + R_SIDE_COLUMNS + i * SIDE_THRUST_COLUMNS;
     sideThrustColumns(w * RPM_PER_RAD_PER_S, b, offset);
     for (let k = 0; k < SIDE_THRUST_COLUMNS; k++) b[offset + k] = (b[offset + k] ?? 0) * scale;
