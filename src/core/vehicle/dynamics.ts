@@ -259,7 +259,7 @@ export function rigidStep(
         plane[UY] = uy;
         plane[FRACTION] = fraction;
         const sums = _sums;
-        rotorSums(b, bo, m, true, column, plane, sums, 0);
+        rotorSums(b, bo, m, true, plane, sums, 0);
         fx = sums[FX] ?? 0;
         fy = sums[FY] ?? 0;
         fz = sums[FZ] ?? 0;

@@ -9,7 +9,7 @@
  * rotor-only sums (per column, `columnSums`) and the edgewise-lift gains (§3.2.2).
  */
 import { RAD_PER_S_PER_RPM } from '../math/angles.ts';
-import { edgewiseLiftGain, MAX_ADVANCE_RATIO, SIDE_THRUST_COLUMNS, sideThrustColumns } from './sideThrust.ts';
+import { edgewiseLiftGain, MAX_ADVANCE_RATIO, sideThrustColumnPair } from './sideThrust.ts';
 import type { VehicleModel } from './model.ts';
 
 const RPM_PER_RAD_PER_S = 1 / RAD_PER_S_PER_RPM;
@@ -26,10 +26,12 @@ export const R_TORQUE = 12;
 export const R_INVERSE_TIP_SPEED = 16;
 /** The rotor sums of this step with the side thrust off (layout `FX` … `H` below) (7). */
 export const R_SUMS = 20;
-/** Side thrust at 0 … 5 m/s per rotor, scaled by ρ/ρ0 and the airframe's factor, N (Table 1) (4 × 6; set only with side thrust). */
-export const R_SIDE_COLUMNS = 27;
+/** Rotor speeds in rpm, for Table 1 (4; set only with side thrust). */
+export const R_RPM = 27;
+/** ρ/ρ0 times the airframe's side-thrust factor, scaling Table 1 (1; set only with side thrust). */
+export const R_SIDE_SCALE = R_RPM + 4;
 /** What the block was last prepared from: speeds (4), accelerations (4), ρ/ρ0 (1), thrust factors (4). */
-export const R_KEY = R_SIDE_COLUMNS + 4 * SIDE_THRUST_COLUMNS;
+export const R_KEY = R_SIDE_SCALE + 1;
 /** Rotor speeds at the end of the step, rad/s (4; the integrator writes them into the state). */
 export const R_END = R_KEY + 13;
 /**
@@ -48,8 +50,13 @@ export const R_COLUMN_EXACT = R_COLUMN + 1;
  * same weighted by each rotor's z, x and y arm (8).
  */
 export const R_COLUMN_SUMS = R_COLUMN_EXACT + 1;
+/**
+ * Side thrust of each rotor at columns `R_COLUMN` and `R_COLUMN` + 1 of Table 1 (0 … 5 m/s), scaled by
+ * `R_SIDE_SCALE`, N (4 × 2; `columnSums` writes them, the per-rotor fallback of `rotorSums` reads them).
+ */
+export const R_SIDE_PAIRS = R_COLUMN_SUMS + 8;
 /** Entries per drone in a rotor block buffer. */
-export const ROTOR_BLOCK = R_COLUMN_SUMS + 8;
+export const ROTOR_BLOCK = R_SIDE_PAIRS + 8;
 
 /** Sets `count` drones' rotor blocks in `b` to match no speeds yet (zeros, the key NaN). */
 export function initRotorBlocks(b: Float64Array, count: number): void {
@@ -111,16 +118,15 @@ export function prepareRotors(
     // of the block depends on the speeds and the density alone and stays.
     if (sameRotors) continue;
     b[bo + R_TORQUE + i] = (m.spin[i] ?? 0) * densityRatio * m.torqueCoefficient * w * w;
-    // The side-thrust columns and tip speeds are read only with the side thrust on.
+    // The side thrust's rotor speeds and tip speeds are read only with the side thrust on (the Table 1
+    // columns from the speed: `columnSums`, for the column a stage needs).
     if (m.sideThrustScale === 0) continue;
-    const offset = bo + R_SIDE_COLUMNS + i * SIDE_THRUST_COLUMNS;
-    sideThrustColumns(w * RPM_PER_RAD_PER_S, b, offset);
-    for (let k = 0; k < SIDE_THRUST_COLUMNS; k++) b[offset + k] = (b[offset + k] ?? 0) * scale;
+    b[bo + R_RPM + i] = w * RPM_PER_RAD_PER_S;
     const tip = w * m.propellerRadiusM;
     b[bo + R_INVERSE_TIP_SPEED + i] = tip > 1 ? 1 / tip : 0;
   }
   // The sums in still air (all `derivativeAt` needs with the side thrust off: no in-plane airspeed).
-  rotorSums(b, bo, m, false, 0, NO_WIND_IN_PLANE, b, bo + R_SUMS);
+  rotorSums(b, bo, m, false, NO_WIND_IN_PLANE, b, bo + R_SUMS);
   if (m.sideThrustScale === 0) return;
   // With side thrust: what its stage-dependent terms need, summed over the rotors once per step.
   if (!sameRotors) b[bo + R_COLUMN] = Number.NaN;
@@ -140,6 +146,7 @@ export function prepareRotors(
   b[bo + R_LIFT_GAIN] = gain;
   b[bo + R_LIFT_GAIN + 1] = gainX;
   b[bo + R_LIFT_GAIN + 2] = gainY;
+  b[bo + R_SIDE_SCALE] = scale;
   b[bo + R_LIFT_LIMIT] = maxInverseTip > 0 ? MAX_ADVANCE_RATIO / maxInverseTip : Number.POSITIVE_INFINITY;
 }
 
@@ -157,10 +164,16 @@ export function columnSums(b: Float64Array, bo: number, m: VehicleModel, column:
   let ya = 0;
   let yb = 0;
   let exact = 1;
+  const scale = b[bo + R_SIDE_SCALE] ?? 0;
   for (let i = 0; i < 4; i++) {
-    const base = bo + R_SIDE_COLUMNS + i * SIDE_THRUST_COLUMNS + column;
-    const low = b[base] ?? 0;
-    const rise = (b[base + 1] ?? 0) - low;
+    // Table 1 at this rotor's speed, columns `column` and `column + 1`, scaled (`sideThrustColumns`).
+    const pair = bo + R_SIDE_PAIRS + 2 * i;
+    sideThrustColumnPair(b, bo + R_RPM + i, column, b, pair);
+    const low = (b[pair] ?? 0) * scale;
+    const high = (b[pair + 1] ?? 0) * scale;
+    b[pair] = low;
+    b[pair + 1] = high;
+    const rise = high - low;
     // The fraction is ≥ 0, so a rotor's value stays ≥ 0 (never clipped) when both of these hold.
     if (!(low >= 0 && rise >= 0)) exact = 0;
     const rx = m.rotorX[i] ?? 0;
@@ -197,7 +210,7 @@ export const MY = 4;
 export const MZ = 5;
 export const H = 6;
 
-/** Where `derivativeAt` (dynamics.ts) hands `rotorSums` the in-plane air: speed m/s, direction (x, y), column fraction. */
+/** Where `rigidStep` (dynamics.ts) hands `rotorSums` the in-plane air: speed m/s, direction (x, y), column fraction. */
 export const IN_PLANE = 0;
 export const UX = 1;
 export const UY = 2;
@@ -207,7 +220,8 @@ const NO_WIND_IN_PLANE = new Float64Array(4);
 /**
  * The rotors' forces and moments about the CoG and their angular momentum (paper eqs. 4–7, 11, 12,
  * Table 1), summed over the rotors into `sums[so + FX … so + H]`; the in-plane air is `plane` (layout
- * `IN_PLANE` … above) and its Table 1 column `column`. With the side thrust off they do not depend on
+ * `IN_PLANE` … above), its Table 1 column's side thrust per rotor `R_SIDE_PAIRS` (`columnSums` first).
+ * With the side thrust off they do not depend on
  * the stage's state, so `prepareRotors` runs this once per step instead of once per stage.
  */
 export function rotorSums(
@@ -215,7 +229,6 @@ export function rotorSums(
   bo: number,
   m: VehicleModel,
   sideOn: boolean,
-  column: number,
   plane: Float64Array,
   sums: Float64Array,
   so: number,
@@ -238,7 +251,7 @@ export function rotorSums(
     let side = 0;
     let lift = b[bo + R_THRUST + i] ?? 0;
     if (sideOn) {
-      const base = bo + R_SIDE_COLUMNS + i * SIDE_THRUST_COLUMNS + column;
+      const base = bo + R_SIDE_PAIRS + 2 * i;
       const a = b[base] ?? 0;
       const sideRaw = inPlane > 0 ? a + ((b[base + 1] ?? 0) - a) * columnFraction : 0;
       side = sideRaw > 0 ? sideRaw : 0; // Table 1, as sideThrustAt

@@ -51,6 +51,37 @@ export function sideThrustColumns(rotorRpm: number, out: Float64Array, offset: n
   }
 }
 
+/**
+ * Entries `column` and `column + 1` (column 0 … 4) of `sideThrustColumns` at the rotor speed
+ * `rpm[at]`, written to `out[offset]` and `out[offset + 1]`: the same arithmetic for the two columns a
+ * stage interpolates between, so the same values to the bit.
+ */
+export function sideThrustColumnPair(
+  rpm: Float64Array,
+  at: number,
+  column: number,
+  out: Float64Array,
+  offset: number,
+): void {
+  const rotorRpm = rpm[at] ?? 0;
+  const first = RPM_ROWS[0];
+  const position = (rotorRpm - first) / RPM_STEP; // rows at 0 … 4
+  const lower = position >= RPM_ROWS.length - 1 ? RPM_ROWS.length - 2 : Math.floor(position);
+  const fraction = position - lower;
+  for (let j = 0; j < 2; j++) {
+    const k = column + j;
+    if (k === 0 || !(rotorRpm > 0)) {
+      out[offset + j] = 0;
+    } else if (rotorRpm <= first) {
+      out[offset + j] = (TABLE_1_N[k - 1] ?? 0) * (rotorRpm / first);
+    } else {
+      const a = TABLE_1_N[lower * WIND_COLUMNS + k - 1] ?? 0;
+      const b = TABLE_1_N[(lower + 1) * WIND_COLUMNS + k - 1] ?? 0;
+      out[offset + j] = a + (b - a) * fraction;
+    }
+  }
+}
+
 /** The column of `sideThrustColumns` below an airspeed (the last but one past 5 m/s: extrapolation). */
 export function sideThrustColumn(inPlaneAirspeedMps: number): number {
   const position = inPlaneAirspeedMps / WIND_STEP_MPS;

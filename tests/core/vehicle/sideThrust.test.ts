@@ -1,7 +1,14 @@
 /** The paper's Table 1 (rotor side thrust in wind): interpolation and the documented extrapolation. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { advanceRatio, edgewiseLiftGain, tableSideThrustN } from '../../../src/core/vehicle/sideThrust.ts';
+import {
+  advanceRatio,
+  edgewiseLiftGain,
+  SIDE_THRUST_COLUMNS,
+  sideThrustColumnPair,
+  sideThrustColumns,
+  tableSideThrustN,
+} from '../../../src/core/vehicle/sideThrust.ts';
 import { APC_450_AIRFRAME } from '../../../src/core/vehicle/airframe.ts';
 
 const RPM = [2500, 3000, 3500, 4000, 4500] as const;
@@ -80,5 +87,28 @@ describe('edgewiseLiftGain', () => {
     const mu = 8 / (560 * radiusM);
     expect(edgewiseLiftGain(advanceRatio(560, 8, radiusM))).toBeCloseTo(1.5 * mu * mu, 12);
     expect(edgewiseLiftGain(advanceRatio(100, 50, radiusM))).toBeCloseTo(1.5 * 0.4 * 0.4, 12);
+  });
+});
+
+describe('sideThrustColumnPair (the two columns a stage needs)', () => {
+  it('gives entries column and column + 1 of sideThrustColumns to the bit, at any rotor speed', () => {
+    const all = new Float64Array(SIDE_THRUST_COLUMNS);
+    const rpm = new Float64Array(1);
+    const pair = new Float64Array(2);
+    const speeds = [-5, 0, 1e-9, 700, 2499.9, 2500, 2500.1, 3217.3, 4000, 4499.99, 4500, 5212.6, 9000];
+    fc.assert(
+      fc.property(
+        fc.oneof(fc.constantFrom(...speeds), fc.double({ min: 0, max: 10_000, noNaN: true })),
+        fc.integer({ min: 0, max: SIDE_THRUST_COLUMNS - 2 }),
+        (rotorRpm, column) => {
+          sideThrustColumns(rotorRpm, all, 0);
+          rpm[0] = rotorRpm;
+          sideThrustColumnPair(rpm, 0, column, pair, 0);
+          expect(pair[0]).toBe(all[column]);
+          expect(pair[1]).toBe(all[column + 1]);
+        },
+      ),
+      { numRuns: 2000 },
+    );
   });
 });
