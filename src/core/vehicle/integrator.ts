@@ -6,7 +6,7 @@
  * back on locals (dynamics.ts `rigidStep`: no stage vectors). Allocates nothing.
  */
 import { rigidStep, STEP_DT, STEP_HALF, STEP_SIXTH } from './dynamics.ts';
-import { prepareRotors, R_ACCELERATION, R_END, R_SPEED, ROTOR_BLOCK } from './rotorBlock.ts';
+import { prepareRotors, R_ACCELERATION, R_END, R_SPEED, ROTOR_BLOCK, rotorsPrepared } from './rotorBlock.ts';
 import { MOTOR_LAG_ENTRIES, type Fleet } from './fleet.ts';
 import type { VehicleModel } from './model.ts';
 import { ROTOR0, STATE_SIZE } from './state.ts';
@@ -46,8 +46,19 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
     if (integrate[d] !== 1 || m === undefined) continue;
     const so = d * STATE_SIZE;
     const bo = d * ROTOR_BLOCK;
-    rotorSpeeds(m, step, command, state, blocks, lag, d);
-    prepareRotors(blocks, bo, m, density, factors, d);
+    if (m.motorTimeConstantS > 0) {
+      rotorSpeeds(m, step, command, state, blocks, lag, d);
+    } else {
+      // No motor lag: the rotors turn at the command, held over the step.
+      const co = 4 * d;
+      for (let i = 0; i < 4; i++) {
+        const c = command[co + i] ?? 0;
+        blocks[bo + R_SPEED + i] = c;
+        blocks[bo + R_ACCELERATION + i] = 0;
+        blocks[bo + R_END + i] = c;
+      }
+    }
+    if (!rotorsPrepared(blocks, bo, density, factors, d)) prepareRotors(blocks, bo, m, density, factors, d);
     rigidStep(state, so, blocks, bo, m, air, density, gravity, d, step, 4, unused);
     const eo = bo + R_END;
     state[so + ROTOR0] = blocks[eo] ?? 0;
@@ -58,7 +69,8 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
 }
 
 /**
- * Drone `d`'s rotor speeds for this step, into its rotor block. The first-order motor lag
+ * Drone `d`'s rotor speeds for this step, into its rotor block, when its airframe has a motor lag
+ * (τ > 0; without one the speeds are the command: `integrateFleet`). The first-order motor lag
  * τ·ω̇ = ω_cmd − ω is solved exactly under the held command: ω(t) = ω_cmd + (ω0 − ω_cmd)·e^(−t/τ), so
  * the step's mean speed is ω_cmd + (ω0 − ω_cmd)·(τ/dt)·(1 − e^(−dt/τ)) and its mean acceleration
  * (ω(dt) − ω0)/dt. Explicit RK4 on the lag itself would diverge for τ below about a third of the step.
@@ -75,15 +87,6 @@ function rotorSpeeds(
   const tauS = m.motorTimeConstantS;
   const bo = d * ROTOR_BLOCK;
   const co = 4 * d;
-  if (!(tauS > 0)) {
-    for (let i = 0; i < 4; i++) {
-      const c = command[co + i] ?? 0;
-      b[bo + R_SPEED + i] = c;
-      b[bo + R_ACCELERATION + i] = 0;
-      b[bo + R_END + i] = c;
-    }
-    return;
-  }
   const dtS = step[STEP_DT] ?? 0;
   const lo = MOTOR_LAG_ENTRIES * d;
   if (tauS !== lag[lo] || dtS !== lag[lo + 1]) {

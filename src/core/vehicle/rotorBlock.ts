@@ -68,6 +68,38 @@ export function initRotorBlocks(b: Float64Array, count: number): void {
 // inlined passes each such number boxed (a heap allocation), which cost more than the arithmetic.
 
 /**
+ * Whether drone `d`'s rotor block at `bo` is prepared for its speeds and accelerations, its ρ/ρ0
+ * (`density[d]`) and its thrust factors (`factors[4d …]`): then `prepareRotors` has nothing to do.
+ * Small enough to inline, so the step's common case — the rotors held under the zero-order hold —
+ * costs no call.
+ */
+export function rotorsPrepared(
+  b: Float64Array,
+  bo: number,
+  density: Float64Array,
+  factors: Float64Array,
+  d: number,
+): boolean {
+  const key = bo + R_KEY;
+  const fo = 4 * d;
+  return (
+    b[bo + R_SPEED] === b[key] &&
+    b[bo + R_SPEED + 1] === b[key + 1] &&
+    b[bo + R_SPEED + 2] === b[key + 2] &&
+    b[bo + R_SPEED + 3] === b[key + 3] &&
+    b[bo + R_ACCELERATION] === b[key + 4] &&
+    b[bo + R_ACCELERATION + 1] === b[key + 5] &&
+    b[bo + R_ACCELERATION + 2] === b[key + 6] &&
+    b[bo + R_ACCELERATION + 3] === b[key + 7] &&
+    density[d] === b[key + 8] &&
+    factors[fo] === b[key + 9] &&
+    factors[fo + 1] === b[key + 10] &&
+    factors[fo + 2] === b[key + 11] &&
+    factors[fo + 3] === b[key + 12]
+  );
+}
+
+/**
  * Fills the per-step quantities of drone `d`'s rotor block at `bo` from its speeds and accelerations
  * (set by the integrator first), its air's ρ/ρ0 (`density[d]`) and its rotors' thrust factors
  * (`factors[4d … 4d + 3]`, 1 out of ground effect). Returns at once when none of them changed since the
