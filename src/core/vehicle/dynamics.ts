@@ -1,7 +1,8 @@
 /**
- * Newton–Euler rigid-body dynamics of a quadrotor (paper §3.2), as derivative functions on typed arrays
- * that allocate nothing. The fleet's step (integrator.ts) calls `derivativeAt` on strided buffers that
- * hold every drone (a drone's state at `so`, its rotor block at `bo`: rotorBlock.ts).
+ * Newton–Euler rigid-body dynamics of a quadrotor (paper §3.2) and its RK4 step, on typed arrays,
+ * allocating nothing. The fleet's step (integrator.ts) calls `rigidStep` on strided buffers that hold
+ * every drone (a drone's state at `so`, its rotor block at `bo`: rotorBlock.ts); `derivativeAt` is
+ * its derivative alone.
  *
  * Forces (world ENU): rotor thrust along body z (paper eqs. 4, 11), rotor side thrust and edgewise extra
  * lift in wind (§3.2.2, Table 1), linear drag relative to the air (eqs. 10, 13), gravity (eq. 8);

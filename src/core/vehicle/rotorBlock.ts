@@ -1,11 +1,11 @@
 /**
  * A drone's rotor block: what its rotors do over one physics step, held through the RK4 stages
- * (dynamics.ts `derivativeAt` reads it). Without a motor lag the speeds are the command and the
+ * (dynamics.ts `rigidStep` reads it). Without a motor lag the speeds are the command and the
  * accelerations zero; with one, the step's exact mean speed and mean acceleration of the first-order
  * lag (integrator.ts), so any time constant is stable. Everything that depends only on the speeds, the
  * air density and the thrust factors is computed once per step (`prepareRotors`), and under the
  * zero-order hold most steps reuse the last result: thrust and counter-torque (paper eqs. 11, 12), the
- * rotor sums in still air (eqs. 4–7), the Table 1 side-thrust columns and, with side thrust, its
+ * rotor sums in still air (eqs. 4–7) and, with side thrust, the rotor speeds in rpm for Table 1, its
  * rotor-only sums (per column, `columnSums`) and the edgewise-lift gains (§3.2.2).
  */
 import { RAD_PER_S_PER_RPM } from '../math/angles.ts';
