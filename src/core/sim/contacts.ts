@@ -6,6 +6,7 @@
  * `DRONE_CONTACT_EVERY_STEPS`).
  */
 import { collisionRadiusM } from '../vehicle/airframe.ts';
+import type { Fleet } from '../vehicle/fleet.ts';
 import { PX, PY, PZ, ROTOR0 } from '../vehicle/state.ts';
 import { DroneGrid } from '../world/droneGrid.ts';
 import { obstacleTopM } from '../world/geometry.ts';
@@ -56,6 +57,17 @@ export class Contacts implements Surfaces {
     // A sphere whose centre is higher than r above every top is at least r from every obstacle (the
     // 1 mm margin covers the rounding of the exact test's distance).
     this.clearOfObstaclesM = Float64Array.from(this.radii, (r) => this.highestSurfaceM + r + 1e-3);
+  }
+
+  /**
+   * Writes the heights the per-drone step compares against into the fleet (sim/droneSteps.ts): the
+   * highest surface, and per drone the height above which it touches no obstacle (−∞ without any).
+   */
+  writeLimits(fleet: Fleet): void {
+    fleet.highestSurfaceM[0] = this.highestSurfaceM;
+    const none = this.obstacles.length === 0;
+    for (let i = 0; i < fleet.count; i++)
+      fleet.clearOfObstaclesM[i] = none ? Number.NEGATIVE_INFINITY : (this.clearOfObstaclesM[i] ?? 0);
   }
 
   /** Height of the highest support under a point at or just below it, m (ground or an obstacle top). */

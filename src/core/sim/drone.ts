@@ -1,9 +1,10 @@
 /**
  * One simulated drone: its physics state, its controller, its flight phase, its battery and the
  * setpoint its command tasks steer (paper §4.4, Figure 5). Its instruction queue is beside it
- * (tasks/queue.ts). The simulation calls `control` every control period; every physics step it calls
- * `beginStep`, integrates the fleet (vehicle/integrator.ts: its state and rotor commands are views of
- * the fleet's buffers) and calls `endStep`.
+ * (tasks/queue.ts). The simulation calls `control` every control period; every physics step it steps
+ * the fleet's drones (sim/droneSteps.ts: the integration and the per-drone bookkeeping on the fleet's
+ * buffers, of which the drone's state, rotor commands, battery, phase code, surface flag, motor time
+ * and acceleration are views) and calls `surfaceContact` for a drone at or below the highest surface.
  */
 import { createCommandSetpoint, type CommandSetpoint } from '../tasks/setpoint.ts';
 import { CascadeController } from '../control/cascade.ts';
@@ -22,7 +23,6 @@ import {
   QY,
   QZ,
   ROTOR0,
-  STATE_SIZE,
   VX,
   VY,
   VZ,
@@ -31,6 +31,8 @@ import {
   WZ,
 } from '../vehicle/state.ts';
 import { Battery } from '../vehicle/battery.ts';
+import { Fleet } from '../vehicle/fleet.ts';
+import { FLIGHT_PHASES } from './droneSteps.ts';
 import type { DroneEventSink } from './events.ts';
 import { createPadDetectionSettings, type PadDetectionSettings } from '../pads/types.ts';
 
@@ -40,7 +42,7 @@ import { createPadDetectionSettings, type PadDetectionSettings } from '../pads/t
  * openLoop: rotor speeds set by `motors`, no controller. falling: motors cut in the air (emergency).
  * crashed: hit something too hard; motors off for good.
  */
-export type FlightPhase = 'grounded' | 'flying' | 'openLoop' | 'falling' | 'crashed';
+export type FlightPhase = (typeof FLIGHT_PHASES)[number];
 
 /** Where a drone may rest: the height of the highest surface under a point (world ENU, m), m (ground = 0). */
 export type SurfaceQuery = (x: number, y: number, z: number) => number;
@@ -75,24 +77,18 @@ export class Drone {
   readonly euler: EulerZyx = { roll: 0, pitch: 0, yaw: 0 };
   /** Horizontal speed limit of moves, m/s (the `speed` command). */
   speedMps: number;
-  /** Seconds the motors have run (`time?`). */
-  motorTimeS = 0;
-  /** Last world acceleration, m/s² (for `acceleration?`). */
-  readonly accelerationWorld = new Float64Array(3);
-  /** Whether the drone touched a surface in the last physics step. */
-  onSurface: boolean;
+  /** Last world acceleration, m/s² (for `acceleration?`; a view of the fleet's). */
+  readonly accelerationWorld: Float64Array;
   /** The formation this drone flies in, if any (it then takes no motion commands of its own). */
   formationId: string | undefined = undefined;
   /** Height of the surface the drone took off from, m (`height?` is measured from it). */
   takeoffSurfaceM = 0;
   /** Mission pad detection (`mon`/`moff`, `mdirection`); off at power-on. */
   readonly padDetection: PadDetectionSettings = createPadDetectionSettings();
-  private readonly previousVelocity = new Float64Array(3);
-  /** Whether a rotor turns or is commanded to in this physics step (`beginStep`). */
-  private spinning = false;
-  /** Whether this physics step integrates the drone (`beginStep`). */
-  private integrating = false;
   private currentPhase: FlightPhase;
+  /** The fleet whose buffers hold this drone's physics, and its index there. */
+  private readonly fleet: Fleet;
+  private readonly index: number;
 
   /**
    * @param id the scene's drone id
@@ -104,8 +100,8 @@ export class Drone {
    * @param controller its controller (default: the paper's cascade)
    * @param model the vehicle model of `airframe`, when the caller shares one between drones with equal
    *   airframes (fewer objects for the step to read with many drones); built from `airframe` otherwise
-   * @param slot its state, rotor commands and battery energy as views of the fleet's buffers (own
-   *   arrays if absent)
+   * @param slot the fleet whose buffers hold its physics and its index there (a fleet of its own if
+   *   absent)
    */
   constructor(
     readonly id: string,
@@ -117,23 +113,46 @@ export class Drone {
     controller?: BuiltController,
     /** A vehicle model to share with drones of the same airframe (built from `airframe` if absent). */
     model?: VehicleModel,
-    slot?: {
-      readonly state: Float64Array;
-      readonly rotorCommand: Float64Array;
-      readonly battery: Float64Array;
-    },
+    slot?: { readonly fleet: Fleet; readonly index: number },
   ) {
     this.model = model ?? buildVehicleModel(airframe);
-    this.state = slot?.state ?? new Float64Array(STATE_SIZE);
+    this.fleet = slot?.fleet ?? new Fleet([this.model]);
+    const i = slot?.index ?? 0;
+    this.index = i;
+    this.state = this.fleet.stateOf(i);
     this.state.set(initialState(positionWorldM, yawRad));
-    this.rotorCommand = slot?.rotorCommand ?? new Float64Array(4);
+    this.rotorCommand = this.fleet.rotorCommandOf(i);
     this.rotorCommand.fill(0);
+    this.accelerationWorld = this.fleet.accelerationOf(i);
     this.flight = this.flightControl(controller);
-    this.battery = new Battery(airframe, slot?.battery);
+    this.battery = new Battery(airframe, this.fleet.batteryOf(i));
     this.speedMps = airframe.defaultSpeedMps;
     this.currentPhase = 'grounded';
+    this.fleet.phase[i] = 0;
     this.onSurface = true;
     this.start(positionWorldM, densityKgPerM3);
+  }
+
+  /** Seconds the motors have run (`time?`). */
+  get motorTimeS(): number {
+    return this.fleet.motorTimeS[this.index] ?? 0;
+  }
+  set motorTimeS(seconds: number) {
+    this.fleet.motorTimeS[this.index] = seconds;
+  }
+
+  /** Whether the drone touched a surface in the last physics step. */
+  get onSurface(): boolean {
+    return this.fleet.onSurface[this.index] === 1;
+  }
+  set onSurface(on: boolean) {
+    this.fleet.onSurface[this.index] = on ? 1 : 0;
+  }
+
+  /** The phase, named and as the fleet's code (`FLIGHT_PHASES`). */
+  private set phaseValue(next: FlightPhase) {
+    this.currentPhase = next;
+    this.fleet.phase[this.index] = FLIGHT_PHASES.indexOf(next);
   }
 
   /**
@@ -155,7 +174,7 @@ export class Drone {
     this.takeoffSurfaceM = 0;
     Object.assign(this.padDetection, createPadDetectionSettings());
     this.rotorCommand.fill(0);
-    this.currentPhase = 'grounded';
+    this.phaseValue = 'grounded';
     this.onSurface = true;
     this.start(positionWorldM, densityKgPerM3);
   }
@@ -176,7 +195,7 @@ export class Drone {
   /** The phase and rotors of a drone placed at `positionWorldM` (z > 0: hovering there). */
   private start(positionWorldM: readonly [number, number, number], densityKgPerM3: number): void {
     const airborne = positionWorldM[2] > 0;
-    this.currentPhase = airborne ? 'flying' : 'grounded';
+    this.phaseValue = airborne ? 'flying' : 'grounded';
     this.onSurface = !airborne;
     this.holdHere();
     if (airborne) this.rotorCommand.fill(hoverRotorSpeedRadPerS(this.model, densityKgPerM3));
@@ -202,7 +221,7 @@ export class Drone {
     const previous = this.currentPhase;
     if (next === 'flying' && previous !== 'flying') this.flight.reset(this.setpoint);
     if (next === 'grounded' || next === 'falling' || next === 'crashed') this.motorsOff();
-    this.currentPhase = next;
+    this.phaseValue = next;
     if (next === 'crashed' && previous !== 'crashed') this.events(this.id, 'crash', detail);
   }
 
@@ -254,39 +273,12 @@ export class Drone {
   }
 
   /**
-   * Before the fleet's physics step: whether this drone is integrated in it. A drone resting with its
-   * motors off stays put, so it is skipped (and its cost with it).
+   * After a physics step that left the drone at or below the highest surface (sim/droneSteps.ts has
+   * done its motor time, acceleration and battery): its contact with the surface under it. Returns
+   * 'crash' when this step hit it too hard, 'touchdown' when it came to rest on it, undefined otherwise.
    */
-  beginStep(): boolean {
+  surfaceContact(surfaces: Surfaces): 'crash' | 'touchdown' | undefined {
     const s = this.state;
-    const c = this.rotorCommand;
-    this.spinning = (c[0] ?? 0) + (c[1] ?? 0) + (c[2] ?? 0) + (c[3] ?? 0) > 0 || (s[ROTOR0] ?? 0) > 0;
-    this.integrating = !(this.onSurface && !this.spinning && (s[VZ] ?? 0) === 0);
-    if (this.integrating) {
-      this.previousVelocity[0] = s[VX] ?? 0;
-      this.previousVelocity[1] = s[VY] ?? 0;
-      this.previousVelocity[2] = s[VZ] ?? 0;
-    }
-    return this.integrating;
-  }
-
-  /**
-   * After the fleet's physics step of `dtS` seconds (the battery is drained there): motor time,
-   * acceleration, then surface contact. Returns 'crash' when this step hit a surface too hard,
-   * 'touchdown' when it came to rest on one, undefined otherwise. `dtS` is the simulation's step, not
-   * `fleet.stepS`: with the drones integrated on other threads this thread's fleet may not have set it.
-   */
-  endStep(surfaces: Surfaces, dtS: number): 'crash' | 'touchdown' | undefined {
-    if (!this.integrating) return undefined;
-    const s = this.state;
-    if (this.spinning) this.motorTimeS += dtS;
-    for (let i = 0; i < 3; i++)
-      this.accelerationWorld[i] = ((s[VX + i] ?? 0) - (this.previousVelocity[i] ?? 0)) / dtS;
-    // Above every surface (most of a flight): above the one under it too, without looking it up.
-    if ((s[PZ] ?? 0) > surfaces.highestSurfaceM) {
-      this.onSurface = false;
-      return undefined;
-    }
     const surfaceZ = surfaces.surfaceUnder(s, PX);
     if ((s[PZ] ?? 0) > surfaceZ) {
       this.onSurface = false;

@@ -7,8 +7,8 @@
  */
 import type { Airframe } from '../vehicle/airframe.ts';
 import { Fleet, fleetByteLength } from '../vehicle/fleet.ts';
-import { integrateFleet } from '../vehicle/integrator.ts';
 import { buildVehicleModel, type VehicleModel } from '../vehicle/model.ts';
+import { stepDrones } from './droneSteps.ts';
 
 /** Bytes of the buffer `SimulationOptions.fleetBuffer` is asked for by a simulation of `droneCount` drones. */
 export function fleetStorageBytes(droneCount: number): number {
@@ -46,8 +46,11 @@ export class FleetShard {
     return this.fleet.count;
   }
 
-  /** Integrates drones `fromDrone` ≤ d < `toDrone` by one physics step (`Simulation.stepIntegrate`). */
+  /**
+   * Drones `fromDrone` ≤ d < `toDrone`'s share of one physics step (`Simulation.stepIntegrate`,
+   * sim/droneSteps.ts): the integration, batteries, motor times, accelerations and their reports.
+   */
   integrate(fromDrone: number, toDrone: number): void {
-    integrateFleet(this.fleet, this.physicsStepS, fromDrone, toDrone);
+    stepDrones(this.fleet, this.physicsStepS, fromDrone, toDrone);
   }
 }

@@ -3,13 +3,16 @@
  *
  * 1. `begin()` — every control period the formations, the command queues and the controllers (and
  *    the effects' per-period inputs); then every step each drone's inputs to the fleet (air velocity,
- *    density, effect factors, whether it is integrated).
- * 2. `integrate(fromDrone, toDrone)` — only `integrateFleet` (vehicle/integrator.ts) over the drone
- *    indices [fromDrone, toDrone): it reads and writes nothing but those drones' slices of the fleet's
- *    buffers, so disjoint ranges may run in any order, or at once on other threads that integrate the
- *    same buffers (`Fleet` built on shared storage, vehicle/fleet.ts), with the same result to the bit.
- * 3. `end()` — the batteries, the surface, obstacle and drone contacts, the events, then the step index
- *    and the environment's time move on.
+ *    density, effect factors).
+ * 2. `integrate(fromDrone, toDrone)` — `stepDrones` (sim/droneSteps.ts) over the drone indices
+ *    [fromDrone, toDrone): which drones are integrated, the RK4 step (vehicle/integrator.ts), the
+ *    batteries, motor times, accelerations and what each drone has to report. It reads and writes
+ *    nothing but those drones' slices of the fleet's buffers, so disjoint ranges may run in any order,
+ *    or at once on other threads on the same buffers (`Fleet` built on shared storage,
+ *    vehicle/fleet.ts; sim/fleetShard.ts), with the same result to the bit.
+ * 3. `end()` — for the drones whose report is not empty (near a surface or an obstacle, taking off, an
+ *    empty battery), in drone order, the surface and obstacle contacts and the events; the drone
+ *    contacts; then the step index and the environment's time move on.
  *
  * `step()` is the three over every drone. Nothing is allocated per step.
  */
@@ -17,12 +20,17 @@ import type { Environment } from '../environment/environment.ts';
 import type { FormationSet } from '../formation/formationSet.ts';
 import type { CommandQueue } from '../tasks/queue.ts';
 import { REFERENCE_DENSITY_KG_PER_M3 } from '../vehicle/airframe.ts';
-import { drainBatteries } from '../vehicle/battery.ts';
 import type { Fleet } from '../vehicle/fleet.ts';
-import { integrateFleet } from '../vehicle/integrator.ts';
 import { DRONE_CONTACT_EVERY_STEPS, type Contacts } from './contacts.ts';
 import type { SimulationContext } from './context.ts';
 import type { Drone, SurfaceQuery } from './drone.ts';
+import {
+  REPORT_BATTERY_EMPTY,
+  REPORT_NEAR_OBSTACLE,
+  REPORT_NEAR_SURFACE,
+  REPORT_TOOK_OFF,
+  stepDrones,
+} from './droneSteps.ts';
 import type { PhysicsEffects } from './effects.ts';
 import type { SimEventKind } from './events.ts';
 import type { ReplyBook } from './replies.ts';
@@ -85,31 +93,38 @@ export class PhysicsStep {
     const fleet = parts.fleet;
     const air = fleet.airVelocityWorldMps;
     const density = fleet.densityRatio;
-    const drones = parts.drones;
+    const n = fleet.count;
     const wind = this.wind;
     const windModel = env.wind;
-    const uniform = windModel.uniformInSpace === true;
-    if (uniform) windModel.velocityWorld(wind, fleet.state);
-    const wx = wind[0] ?? 0;
-    const wy = wind[1] ?? 0;
-    const wz = wind[2] ?? 0;
-    for (let i = 0; i < drones.length; i++) {
-      const drone = drones[i];
-      if (drone === undefined) continue;
-      if (uniform) {
+    if (windModel.uniformInSpace === true) {
+      windModel.velocityWorld(wind, fleet.state);
+      const wx = wind[0] ?? 0;
+      const wy = wind[1] ?? 0;
+      const wz = wind[2] ?? 0;
+      for (let i = 0; i < n; i++) {
         air[3 * i] = wx;
         air[3 * i + 1] = wy;
         air[3 * i + 2] = wz;
-      } else {
+        density[i] = densityRatio;
+      }
+    } else {
+      const drones = parts.drones;
+      for (let i = 0; i < n; i++) {
+        const drone = drones[i];
+        if (drone === undefined) continue;
         // The state starts with the position (PX = 0), so it is the position argument: no view allocated.
         windModel.velocityWorld(wind, drone.state);
         air[3 * i] = wind[0] ?? 0;
         air[3 * i + 1] = wind[1] ?? 0;
         air[3 * i + 2] = wind[2] ?? 0;
+        density[i] = densityRatio;
       }
-      density[i] = densityRatio;
-      effects?.apply(i, drone, fleet); // beyond the paper: per-drone density, air, rotor factors
-      fleet.integrate[i] = drone.beginStep() ? 1 : 0;
+    }
+    if (effects === undefined) return;
+    const drones = parts.drones;
+    for (let i = 0; i < n; i++) {
+      const drone = drones[i];
+      if (drone !== undefined) effects.apply(i, drone, fleet); // beyond the paper: per-drone density, air, rotor factors
     }
   }
 
@@ -118,22 +133,33 @@ export class PhysicsStep {
    * those drones' slices of the fleet's buffers: see the module comment.
    */
   integrate(fromDrone: number, toDrone: number): void {
-    integrateFleet(this.parts.fleet, this.parts.physicsStepS, fromDrone, toDrone);
+    stepDrones(this.parts.fleet, this.parts.physicsStepS, fromDrone, toDrone);
   }
 
-  /** Phase 3: batteries, contacts and events of the step just integrated; then time moves on. */
+  /** Phase 3: contacts and events of the step just integrated; then time moves on. */
   end(): void {
     const parts = this.parts;
-    const fleet = parts.fleet;
+    const report = parts.fleet.report;
+    const n = parts.queues.length;
+    // Most drones, most steps, fly clear of everything: nothing to report, no call.
+    for (let i = 0; i < n; i++) if (report[i] !== 0) this.reported(i, report[i] ?? 0);
+    if (n > 1 && this.stepIndex % DRONE_CONTACT_EVERY_STEPS === 0) this.droneContacts();
+    this.stepIndex++;
+    parts.env.advance(this.timeS, parts.physicsStepS);
+  }
+
+  /** Drone `i`'s contacts and events of the step, from its `report` bits (sim/droneSteps.ts). */
+  private reported(i: number, bits: number): void {
+    const parts = this.parts;
+    const queue = parts.queues[i];
+    if (queue === undefined) return;
+    const drone = queue.drone;
     const contacts = parts.contacts;
-    // The step's own dt, not `fleet.stepS`: a thread that integrated no drone this step never set it.
-    drainBatteries(fleet, parts.physicsStepS);
-    for (let i = 0; i < parts.queues.length; i++) {
-      const queue = parts.queues[i];
-      if (queue === undefined) continue;
-      const drone = queue.drone;
+    if ((bits & REPORT_TOOK_OFF) !== 0)
+      parts.emit('takeoff', drone, `left the surface at z=${drone.z.toFixed(2)} m`);
+    if ((bits & REPORT_NEAR_SURFACE) !== 0) {
       const wasOnSurface = drone.onSurface;
-      const contact = drone.endStep(contacts, parts.physicsStepS);
+      const contact = drone.surfaceContact(contacts);
       if (wasOnSurface && !drone.onSurface)
         parts.emit('takeoff', drone, `left the surface at z=${drone.z.toFixed(2)} m`);
       if (contact === 'crash') this.crash(queue, 'hit a surface too fast');
@@ -142,26 +168,27 @@ export class PhysicsStep {
         // A landing cuts the motors on contact, not at the next control period (no bounce).
         if (drone.phase === 'falling' || queue.active?.command.kind === 'land') drone.setPhase('grounded');
       }
-      if (!drone.onSurface) {
-        const obstacle = contacts.obstacleTouched(drone, i);
-        if (obstacle !== undefined) {
-          if (drone.phase !== 'crashed')
-            this.crash(queue, `hit obstacle '${obstacle.name ?? obstacle.kind}'`);
-          // Solid: a crashed drone falls down the side it hit, it does not coast into it.
-          drone.stopHorizontal();
-        }
-      }
-      if (drone.battery.empty && drone.phase === 'flying' && queue.active?.command.kind !== 'land') {
-        parts.emit('battery-empty', drone, 'landing by itself');
-        queue.cancel('error battery empty', parts.replyBook);
-        queue.enqueue(undefined, { kind: 'land' });
-        // Started now, not at the next control period: the landing is active, so this happens once.
-        queue.run(parts.context, parts.replyBook);
+    }
+    if ((bits & REPORT_NEAR_OBSTACLE) !== 0 && !drone.onSurface) {
+      const obstacle = contacts.obstacleTouched(drone, i);
+      if (obstacle !== undefined) {
+        if (drone.phase !== 'crashed') this.crash(queue, `hit obstacle '${obstacle.name ?? obstacle.kind}'`);
+        // Solid: a crashed drone falls down the side it hit, it does not coast into it.
+        drone.stopHorizontal();
       }
     }
-    if (parts.queues.length > 1 && this.stepIndex % DRONE_CONTACT_EVERY_STEPS === 0) this.droneContacts();
-    this.stepIndex++;
-    parts.env.advance(this.timeS, parts.physicsStepS);
+    if (
+      (bits & REPORT_BATTERY_EMPTY) !== 0 &&
+      drone.battery.empty &&
+      drone.phase === 'flying' &&
+      queue.active?.command.kind !== 'land'
+    ) {
+      parts.emit('battery-empty', drone, 'landing by itself');
+      queue.cancel('error battery empty', parts.replyBook);
+      queue.enqueue(undefined, { kind: 'land' });
+      // Started now, not at the next control period: the landing is active, so this happens once.
+      queue.run(parts.context, parts.replyBook);
+    }
   }
 
   /** A whole step: the three phases over every drone. */

@@ -130,11 +130,7 @@ export class Simulation {
     this.internalFleet = fleet;
     this.internalDrones = scene.drones.map((d, i) => {
       const built = buildController(d.controller, d.airframe, periodS, registry, scene.physics.gravityMps2);
-      const slot = {
-        state: fleet.stateOf(i),
-        rotorCommand: fleet.rotorCommandOf(i),
-        battery: fleet.batteryOf(i),
-      };
+      const slot = { fleet, index: i };
       const model = droneModels[i];
       return new Drone(d.id, d.airframe, d.positionWorldM, d.yawRad, density, report, built, model, slot);
     });
@@ -146,6 +142,7 @@ export class Simulation {
     }
     for (const v of this.drones) this.viewById.set(v.id, v);
     this.contacts = new Contacts(scene.obstacles, this.internalDrones);
+    this.contacts.writeLimits(fleet);
     this.effects = new PhysicsEffects(
       scene.physics,
       this.internalDrones,

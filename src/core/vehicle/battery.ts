@@ -43,39 +43,54 @@ export class Battery {
 }
 
 /**
- * Draws each integrated drone's energy for the step of `dtS` seconds just taken, at its rotor speeds
- * after the step. The power is recomputed only when the rotor speeds or the air change: under the
- * zero-order hold without a motor lag, once per control period.
+ * Draws each integrated drone's energy (of drones [fromDrone, toDrone), default all) for the step of
+ * `dtS` seconds just taken (`drainBattery`). Reads and writes only those drones' slices of the fleet.
  */
-export function drainBatteries(fleet: Fleet, dtS: number): void {
+export function drainBatteries(fleet: Fleet, dtS: number, fromDrone = 0, toDrone = fleet.count): void {
+  const end = toDrone < fleet.count ? toDrone : fleet.count;
+  for (let d = fromDrone; d < end; d++) if (fleet.integrate[d] === 1) drainBattery(fleet, d, dtS);
+}
+
+/**
+ * Draws drone `d`'s energy for the step of `dtS` seconds just taken, at its rotor speeds after the
+ * step. The power is recomputed only when the rotor speeds or the air change: under the zero-order
+ * hold without a motor lag, once per control period.
+ */
+export function drainBattery(fleet: Fleet, d: number, dtS: number): void {
   const state = fleet.state;
   const cache = fleet.batteryPower;
+  const so = d * STATE_SIZE + ROTOR0;
+  const co = d * BATTERY_POWER_ENTRIES;
+  const densityRatio = fleet.densityRatio[d] ?? 1;
+  if (
+    densityRatio !== cache[co + 4] ||
+    state[so] !== cache[co] ||
+    state[so + 1] !== cache[co + 1] ||
+    state[so + 2] !== cache[co + 2] ||
+    state[so + 3] !== cache[co + 3]
+  )
+    batteryPower(fleet, d, densityRatio);
   const energy = fleet.batteryEnergyJ;
-  for (let d = 0; d < fleet.count; d++) {
-    const model = fleet.models[d];
-    if (fleet.integrate[d] !== 1 || model === undefined) continue;
-    const so = d * STATE_SIZE + ROTOR0;
-    const co = d * BATTERY_POWER_ENTRIES;
-    const densityRatio = fleet.densityRatio[d] ?? 1;
-    if (
-      densityRatio !== cache[co + 4] ||
-      state[so] !== cache[co] ||
-      state[so + 1] !== cache[co + 1] ||
-      state[so + 2] !== cache[co + 2] ||
-      state[so + 3] !== cache[co + 3]
-    ) {
-      // Shaft power Σ (ρ/ρ0)·K_Q·ω³ (paper eq. 12 × ω), then the drive efficiency and the avionics.
-      let shaft = 0;
-      for (let i = 0; i < 4; i++) {
-        const w = state[so + i] ?? 0;
-        shaft += densityRatio * model.torqueCoefficient * w * w * w;
-        cache[co + i] = w;
-      }
-      const a = model.airframe;
-      cache[co + 4] = densityRatio;
-      cache[co + 5] = shaft / a.driveEfficiency + (shaft > 0 ? a.avionicsPowerW : 0);
-    }
-    const left = (energy[d] ?? 0) - (cache[co + 5] ?? 0) * dtS;
-    energy[d] = left > 0 ? left : 0;
+  const left = (energy[d] ?? 0) - (cache[co + 5] ?? 0) * dtS;
+  energy[d] = left > 0 ? left : 0;
+}
+
+/** Drone `d`'s electrical power at its rotor speeds and ρ/ρ0, into its cache entries. */
+function batteryPower(fleet: Fleet, d: number, densityRatio: number): void {
+  const model = fleet.models[d];
+  if (model === undefined) return;
+  const state = fleet.state;
+  const cache = fleet.batteryPower;
+  const so = d * STATE_SIZE + ROTOR0;
+  const co = d * BATTERY_POWER_ENTRIES;
+  // Shaft power Σ (ρ/ρ0)·K_Q·ω³ (paper eq. 12 × ω), then the drive efficiency and the avionics.
+  let shaft = 0;
+  for (let i = 0; i < 4; i++) {
+    const w = state[so + i] ?? 0;
+    shaft += densityRatio * model.torqueCoefficient * w * w * w;
+    cache[co + i] = w;
   }
+  const a = model.airframe;
+  cache[co + 4] = densityRatio;
+  cache[co + 5] = shaft / a.driveEfficiency + (shaft > 0 ? a.avionicsPowerW : 0);
 }

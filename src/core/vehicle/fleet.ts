@@ -8,6 +8,11 @@
  * The inputs are plain numbers per drone or per rotor, set before each physics step, so effects that
  * vary over the fleet (air that changes with height, downwash from a drone above, ground effect)
  * write them without the step knowing how they were computed.
+ *
+ * What the step's per-drone bookkeeping reads and writes lives here too (sim/droneSteps.ts): the
+ * flight phase's code, whether the drone is on a surface and spinning, its motor time, velocity before
+ * the step and acceleration, the heights it is compared with, and what it reports to the simulation's
+ * thread. So the whole per-drone share of a step is flat loops over these buffers, on any thread.
  */
 import { initRotorBlocks, ROTOR_BLOCK } from './rotorBlock.ts';
 import type { VehicleModel } from './model.ts';
@@ -37,11 +42,30 @@ export interface FleetStorage {
 
 /** Float64 entries per drone over all of a fleet's Float64 buffers (their order in `Fleet`). */
 const FLOATS_PER_DRONE =
-  STATE_SIZE + 4 + 3 + 1 + 4 + 1 + ROTOR_BLOCK + 1 + BATTERY_POWER_ENTRIES + MOTOR_LAG_ENTRIES;
+  STATE_SIZE +
+  4 +
+  3 +
+  1 +
+  4 +
+  1 +
+  ROTOR_BLOCK +
+  1 +
+  BATTERY_POWER_ENTRIES +
+  MOTOR_LAG_ENTRIES +
+  1 +
+  3 +
+  3 +
+  1;
 
-/** Bytes of the one buffer behind a fleet of `count` drones (its Float64 buffers, then `integrate`). */
+/** Float64 entries of the fleet as a whole (`highestSurfaceM`). */
+const FLEET_FLOATS = 1;
+
+/** Byte flags per drone (`integrate`, `onSurface`, `spinning`, `phase`, `report`). */
+const BYTES_PER_DRONE = 5;
+
+/** Bytes of the one buffer behind a fleet of `count` drones (its Float64 buffers, then its byte flags). */
 export function fleetByteLength(count: number): number {
-  return 8 * FLOATS_PER_DRONE * count + count;
+  return 8 * (FLOATS_PER_DRONE * count + FLEET_FLOATS) + BYTES_PER_DRONE * count;
 }
 
 /** The physics buffers of a simulation's drones (see the module comment). */
@@ -76,6 +100,27 @@ export class Fleet {
   readonly batteryPower: Float64Array;
   /** @internal Each drone's motor-lag constants of its last step (`MOTOR_LAG_ENTRIES` each). */
   readonly motorLag: Float64Array;
+  /** Seconds each drone's motors have run (`time?`). */
+  readonly motorTimeS: Float64Array;
+  /** Each drone's world acceleration over its last integrated step, m/s² (3 per drone). */
+  readonly accelerationWorld: Float64Array;
+  /** @internal Each drone's velocity before the step being taken, world ENU, m/s (3 per drone). */
+  readonly previousVelocity: Float64Array;
+  /**
+   * Above this height, m, drone `d` touches no obstacle (the highest top + its radius + a margin);
+   * −∞ without obstacles. Set by the simulation's contacts (sim/contacts.ts), constant.
+   */
+  readonly clearOfObstaclesM: Float64Array;
+  /** The highest surface anywhere (the ground or the highest top), m: one entry, set by the contacts. */
+  readonly highestSurfaceM: Float64Array;
+  /** 1 where the drone touched a surface in its last physics step. */
+  readonly onSurface: Uint8Array;
+  /** @internal 1 where a rotor of the drone turns or is commanded to in this physics step. */
+  readonly spinning: Uint8Array;
+  /** Each drone's flight phase, as a code (sim/droneSteps.ts; `Drone.phase` is its name). */
+  readonly phase: Uint8Array;
+  /** @internal What each drone's step has for the simulation's thread to look at (sim/droneSteps.ts). */
+  readonly report: Uint8Array;
 
   /**
    * @param models each drone's vehicle model, in drone order
@@ -108,7 +153,22 @@ export class Fleet {
     this.batteryEnergyJ = floats(1);
     this.batteryPower = floats(BATTERY_POWER_ENTRIES);
     this.motorLag = floats(MOTOR_LAG_ENTRIES);
-    this.integrate = new Uint8Array(buffer, at, n);
+    this.motorTimeS = floats(1);
+    this.accelerationWorld = floats(3);
+    this.previousVelocity = floats(3);
+    this.clearOfObstaclesM = floats(1);
+    this.highestSurfaceM = new Float64Array(buffer, at, FLEET_FLOATS);
+    at += 8 * FLEET_FLOATS;
+    const bytes1 = (): Uint8Array => {
+      const view = new Uint8Array(buffer, at, n);
+      at += n;
+      return view;
+    };
+    this.integrate = bytes1();
+    this.onSurface = bytes1();
+    this.spinning = bytes1();
+    this.phase = bytes1();
+    this.report = bytes1();
     if (storage.attach !== undefined) return;
     // A fresh buffer (a caller's may be reused memory): every entry set.
     this.state.fill(0);
@@ -121,7 +181,16 @@ export class Fleet {
     this.batteryEnergyJ.fill(0);
     this.batteryPower.fill(Number.NaN);
     this.motorLag.fill(Number.NaN);
+    this.motorTimeS.fill(0);
+    this.accelerationWorld.fill(0);
+    this.previousVelocity.fill(0);
+    this.clearOfObstaclesM.fill(Number.NEGATIVE_INFINITY);
+    this.highestSurfaceM.fill(0);
     this.integrate.fill(0);
+    this.onSurface.fill(0);
+    this.spinning.fill(0);
+    this.phase.fill(0);
+    this.report.fill(0);
   }
 
   /** Drone `d`'s state, as a view of `state`. */
@@ -132,6 +201,11 @@ export class Fleet {
   /** Drone `d`'s battery energy, J, as a view of `batteryEnergyJ` (one entry). */
   batteryOf(d: number): Float64Array {
     return this.batteryEnergyJ.subarray(d, d + 1);
+  }
+
+  /** Drone `d`'s world acceleration, m/s², as a view of `accelerationWorld`. */
+  accelerationOf(d: number): Float64Array {
+    return this.accelerationWorld.subarray(3 * d, 3 * d + 3);
   }
 
   /** Drone `d`'s rotor commands, as a view of `rotorCommandRadPerS`. */
