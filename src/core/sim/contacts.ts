@@ -7,7 +7,7 @@
  */
 import { collisionRadiusM } from '../vehicle/airframe.ts';
 import type { Fleet } from '../vehicle/fleet.ts';
-import { PX, PY, PZ, ROTOR0 } from '../vehicle/state.ts';
+import { PX, PZ, ROTOR0, STATE_SIZE } from '../vehicle/state.ts';
 import { DroneGrid } from '../world/droneGrid.ts';
 import { obstacleTopM } from '../world/geometry.ts';
 import { ObstacleIndex } from '../world/obstacleIndex.ts';
@@ -29,7 +29,6 @@ export class Contacts implements Surfaces {
   readonly obstacles: readonly Obstacle[];
   private readonly index: ObstacleIndex;
   private readonly grid: DroneGrid;
-  private readonly positions: Float64Array;
   private readonly radii: Float64Array;
   private readonly skip: Uint8Array;
   /** Contact pairs of the last `dronePairs` call, flattened (i, j, i, j, …). */
@@ -39,16 +38,22 @@ export class Contacts implements Surfaces {
   /** Above this height, m, a drone of radius `radii[i]` touches no obstacle: `highestSurfaceM` + r + margin. */
   private readonly clearOfObstaclesM: Float64Array;
 
+  /**
+   * @param obstacles the scene's obstacles
+   * @param drones every drone, in fleet order
+   * @param fleet their physics buffers: the drone contacts read the positions there, and the heights
+   *   the per-drone step compares against are written into it (`writeLimits`)
+   */
   constructor(
     obstacles: readonly Obstacle[],
-    private readonly drones: readonly Drone[],
+    drones: readonly Drone[],
+    private readonly fleet: Fleet,
   ) {
     this.obstacles = obstacles;
     const maxRadius = Math.max(0.01, ...drones.map((d) => collisionRadiusM(d.airframe)));
     this.index = new ObstacleIndex(obstacles, maxRadius);
     const n = Math.max(1, drones.length);
     this.grid = new DroneGrid(n, 2 * maxRadius);
-    this.positions = new Float64Array(3 * n);
     this.radii = new Float64Array(n);
     this.skip = new Uint8Array(n);
     this.pairs = new Int32Array(2 * n);
@@ -57,13 +62,14 @@ export class Contacts implements Surfaces {
     // A sphere whose centre is higher than r above every top is at least r from every obstacle (the
     // 1 mm margin covers the rounding of the exact test's distance).
     this.clearOfObstaclesM = Float64Array.from(this.radii, (r) => this.highestSurfaceM + r + 1e-3);
+    this.writeLimits(fleet);
   }
 
   /**
    * Writes the heights the per-drone step compares against into the fleet (sim/droneSteps.ts): the
    * highest surface, and per drone the height above which it touches no obstacle (−∞ without any).
    */
-  writeLimits(fleet: Fleet): void {
+  private writeLimits(fleet: Fleet): void {
     fleet.highestSurfaceM[0] = this.highestSurfaceM;
     const none = this.obstacles.length === 0;
     for (let i = 0; i < fleet.count; i++)
@@ -93,17 +99,18 @@ export class Contacts implements Surfaces {
    * many. Drones at rest with their motors off touch nothing (they were placed apart).
    */
   dronePairs(): number {
-    const drones = this.drones;
-    for (let i = 0; i < drones.length; i++) {
-      const d = drones[i];
-      if (d === undefined) continue;
-      const s = d.state;
-      this.positions[3 * i] = s[PX] ?? 0;
-      this.positions[3 * i + 1] = s[PY] ?? 0;
-      this.positions[3 * i + 2] = s[PZ] ?? 0;
-      const resting = d.onSurface && (s[ROTOR0] ?? 0) === 0 && d.rotorCommand[0] === 0;
-      this.skip[i] = resting ? 1 : 0;
+    const fleet = this.fleet;
+    const n = fleet.count;
+    const state = fleet.state;
+    const command = fleet.rotorCommandRadPerS;
+    const onSurface = fleet.onSurface;
+    const skip = this.skip;
+    for (let i = 0; i < n; i++) {
+      const resting =
+        onSurface[i] === 1 && (state[i * STATE_SIZE + ROTOR0] ?? 0) === 0 && command[4 * i] === 0;
+      skip[i] = resting ? 1 : 0;
     }
-    return this.grid.findContacts(this.positions, 3, drones.length, this.radii, this.skip, this.pairs);
+    // The positions in place: a state starts with them (PX = 0), one state every STATE_SIZE numbers.
+    return this.grid.findContacts(state, STATE_SIZE, n, this.radii, skip, this.pairs);
   }
 }

@@ -141,8 +141,7 @@ export class Simulation {
       this.queueById.set(q.drone.id, q);
     }
     for (const v of this.drones) this.viewById.set(v.id, v);
-    this.contacts = new Contacts(scene.obstacles, this.internalDrones);
-    this.contacts.writeLimits(fleet);
+    this.contacts = new Contacts(scene.obstacles, this.internalDrones, fleet);
     this.effects = new PhysicsEffects(
       scene.physics,
       this.internalDrones,
