@@ -110,6 +110,45 @@ describe('a run on several threads', () => {
     expect(stateOf(two)).toBe(stateOf(one));
   });
 
+  it('takes off, drains, lands and reports on the workers as on one thread, to the bit after every step', () => {
+    // The workers now do each drone's bookkeeping too (sim/droneSteps.ts): which drones are integrated,
+    // batteries, motor times, accelerations, take-offs above every surface. A small battery empties in
+    // flight, so the battery-empty landing and the touchdowns come from the workers' reports.
+    const file = JSON.parse(lineScene(12, 2)) as ReturnType<typeof sceneFile>;
+    file.initial.drones.forEach((d, i) => {
+      d.position = { x: 2 * i, y: 0, z: 0 };
+      d.overrides = { ...d.overrides, batteryWh: 0.02 + 0.002 * i };
+    });
+    const parsed = parseScene(file);
+    if (!parsed.ok) throw new Error('line scene');
+    const one = createShardedSimulation(parsed.value, {}, { threads: 1 });
+    const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
+    const fingerprint = (s: typeof one): string =>
+      s.sim.internalDrones
+        .map((d) =>
+          [...d.state, ...d.accelerationWorld, d.battery.energyJ, d.motorTimeS, d.onSurface, d.phase].join(
+            ',',
+          ),
+        )
+        .join(';');
+    for (const s of [one, two]) s.sim.submit('all: takeoff');
+    let differences = 0;
+    const events: string[][] = [[], []];
+    for (let k = 0; k < 3000; k++) {
+      one.step();
+      two.step();
+      if (fingerprint(one) !== fingerprint(two)) differences++;
+      events[0]?.push(...one.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+      events[1]?.push(...two.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+    }
+    expect(differences).toBe(0);
+    expect(events[1]).toEqual(events[0]);
+    const kinds = new Set(events[0]?.map((e) => e.split(' ')[2]));
+    expect([...kinds].sort()).toEqual(['battery-empty', 'takeoff', 'touchdown']);
+    expect(two.shares().byWorkers).toBeGreaterThan(0);
+    for (const s of [one, two]) s.dispose();
+  });
+
   it('the headless simulator on 2 threads answers and flies as on one, across a scene reload', async () => {
     const scene = lineScene(8, 2);
     const flight = async (sim: HeadlessSimulator): Promise<string> => {

@@ -41,8 +41,8 @@ export interface SimulationOptions {
   /**
    * Memory for the fleet's physics buffers (vehicle/fleet.ts): called once with the bytes needed; give
    * a `SharedArrayBuffer` so other threads can attach the same fleet (`new Fleet(models, { attach:
-   * buffer })`, the same models in scene order) and run `integrateFleet` over their drone ranges
-   * between `stepBegin` and `stepEnd`. Default: a plain `ArrayBuffer`.
+   * buffer })`, the same models in scene order; `FleetShard`) and run `stepDrones` (sim/droneSteps.ts)
+   * over their drone ranges between `stepBegin` and `stepEnd`. Default: a plain `ArrayBuffer`.
    */
   readonly fleetBuffer?: (byteLength: number) => ArrayBuffer | SharedArrayBuffer;
 }
@@ -285,15 +285,16 @@ export class Simulation {
   /**
    * Phase 1 of a step: the control period's work when one starts (formations, queues, controllers,
    * the effects' per-period inputs), then every drone's inputs to the fleet (air velocity, density,
-   * rotor factors, whether it is integrated). Then `stepIntegrate` over every drone, then `stepEnd`.
+   * rotor factors). Then `stepIntegrate` over every drone, then `stepEnd`.
    */
   stepBegin(): void {
     this.physics.begin();
   }
 
   /**
-   * Phase 2 of a step: only the RK4 integration (`integrateFleet`) of drones [fromDrone, toDrone) in
-   * scene order. It reads and writes nothing but those drones' slices of the fleet's buffers, so a host
+   * Phase 2 of a step: drones [fromDrone, toDrone)'s own share of it, in scene order (`stepDrones`,
+   * sim/droneSteps.ts): which are integrated, the RK4 integration (`integrateFleet`), the batteries,
+   * motor times, accelerations and what each has to report to `stepEnd`. It reads and writes nothing but those drones' slices of the fleet's buffers, so a host
    * may split [0, drones.length) into disjoint ranges and integrate them in any order or on other
    * threads that attach the same shared buffers (`SimulationOptions.fleetBuffer`), bit-identically.
    */
@@ -301,7 +302,10 @@ export class Simulation {
     this.physics.integrate(fromDrone, toDrone);
   }
 
-  /** Phase 3 of a step: batteries, contacts and events; then the step index and the environment move on. */
+  /**
+   * Phase 3 of a step: the surface and obstacle contacts and the events of the drones with something to
+   * report, in drone order, then the drone contacts; then the step index and the environment move on.
+   */
   stepEnd(): void {
     this.physics.end();
   }

@@ -1,10 +1,12 @@
 /**
  * One simulation on several threads (worker_threads): the drones' physics buffers live in a
- * `SharedArrayBuffer` (`SimulationOptions.fleetBuffer`) and each physics step's integration — the
- * RK4 of every drone, most of a step — is split into contiguous drone ranges, one per thread. This
- * thread keeps everything else (commands, control, effects' inputs, batteries, contacts between all
- * drones, events), so contacts between drones of different shards are found as on one thread, and
- * each drone's step is the same code on the same numbers: the result is the same to the bit.
+ * `SharedArrayBuffer` (`SimulationOptions.fleetBuffer`) and each physics step's per-drone share —
+ * which drones are integrated, the RK4 of every drone, its battery, motor time, acceleration and what
+ * it has to report (sim/droneSteps.ts), three quarters of a step — is split into chunks of drones
+ * taken by every thread. This thread keeps everything else (commands, control, effects' inputs, the
+ * surface and obstacle contacts of drones that report being near one, contacts between all drones,
+ * events), so contacts between drones of different shards are found as on one thread, and each
+ * drone's step is the same code on the same numbers: the result is the same to the bit.
  *
  * Per step (protocol.ts): `stepBegin` here; the generation bump wakes the workers (`Atomics`, no
  * message); every thread takes chunks of drones until none is left, so a worker the machine holds back
