@@ -1,7 +1,8 @@
 /**
  * A shard of a simulation's physics on another thread: a `Fleet` that views the buffers of the
- * simulation's own (`SimulationOptions.fleetBuffer`, a `SharedArrayBuffer`) and integrates a range of
- * its drones when the simulation's thread says so, between `Simulation.stepBegin` and `stepEnd`. It
+ * simulation's own (`SimulationOptions.fleetBuffer`, a `SharedArrayBuffer`) and runs a range of its
+ * drones' share of the step (sim/droneSteps.ts: integration, batteries, motor times, accelerations,
+ * reports) when the simulation's thread says so, between `Simulation.stepBegin` and `stepEnd`. It
  * holds no controller, queue or environment: only the vehicle models, built from the same airframes
  * the same way, so its drones' steps are the simulation's own to the bit.
  */

@@ -1,6 +1,7 @@
 /**
  * A shard worker (worker_threads): views the simulation's fleet buffers and, on every bump of the
- * control block's generation, takes chunks of the step's drones and integrates them until none is
+ * control block's generation, takes chunks of the step's drones and runs their share of the step
+ * (`FleetShard.integrate`: integration, batteries, motor times, accelerations, reports) until none is
  * left (protocol.ts). Returns when the generation becomes `EXIT_GENERATION`.
  */
 import { workerData } from 'node:worker_threads';
