@@ -53,7 +53,9 @@ export class Contacts implements Surfaces {
     const maxRadius = Math.max(0.01, ...drones.map((d) => collisionRadiusM(d.airframe)));
     this.index = new ObstacleIndex(obstacles, maxRadius);
     const n = Math.max(1, drones.length);
-    this.grid = new DroneGrid(n, 2 * maxRadius);
+    // Cells of twice the contact distance: a drone then probes the neighbour cells on one side per
+    // axis only, the side it is near (world/droneGrid.ts), 4–5 cells instead of 14.
+    this.grid = new DroneGrid(n, 4 * maxRadius);
     this.radii = new Float64Array(n);
     this.skip = new Uint8Array(n);
     this.pairs = new Int32Array(2 * n);

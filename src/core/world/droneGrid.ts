@@ -30,6 +30,8 @@ export class DroneGrid {
   readonly #scratch: Int32Array;
   /** Pairs found by the half-neighbourhood pass, as i·count + j (i < j), before sorting. */
   readonly #keys: Float64Array;
+  /** The largest radius of the current call's drones, m. */
+  #maxR = 0;
 
   /**
    * @param capacity the largest `count` that `findContacts` will be given (≥ 0).
@@ -108,6 +110,7 @@ export class DroneGrid {
     }
     // Contacts need distance < rᵢ + rⱼ ≤ 2·maxR: cells within `reach` on each axis cover that.
     // Past a few thousand cells per drone a plain scan of the later drones is cheaper (and bounded).
+    this.#maxR = maxR;
     const reach = Math.max(1, Math.ceil((2 * maxR) / cs));
     const scan = !((2 * reach + 1) ** 3 <= Math.max(27, count));
     const capPairs = Math.floor(outPairs.length / 2);
@@ -220,7 +223,12 @@ export class DroneGrid {
     return found;
   }
 
-  /** Drone i's partners (any index) in its own cell (j > i) and its 13 forward neighbour cells. */
+  /**
+   * Drone i's partners (any index) in its own cell (j > i) and its 13 forward neighbour cells — of
+   * those, only the cells across a face drone i is nearer to than its radius plus the largest (a
+   * partner across a face is at least the face's distance away on that axis): with cells of twice the
+   * contact distance, one side per axis.
+   */
   #forwardPartners(i: number, positions: Float64Array, stride: number, radii: Float64Array): number {
     const xi = positions[i * stride] ?? NaN;
     const yi = positions[i * stride + 1] ?? NaN;
@@ -231,17 +239,28 @@ export class DroneGrid {
     const next = this.#next;
     const scratch = this.#scratch;
     const mask = this.#mask;
+    const cs = this.cellSizeM;
     const cx = cell[i * 3] ?? 0;
     const cy = cell[i * 3 + 1] ?? 0;
     const cz = cell[i * 3 + 2] ?? 0;
+    // How near a face must be to hold a partner beyond it, with a margin far above the rounding of
+    // the cell arithmetic (a drone just below a face may be put in the cell above it).
+    const near = ri + this.#maxR + 1e-9 * (cs + Math.abs(xi) + Math.abs(yi) + Math.abs(zi));
+    const lowY = yi - cy * cs <= near;
+    const highY = (cy + 1) * cs - yi <= near;
+    const lowZ = zi - cz * cs <= near;
+    const highZ = (cz + 1) * cs - zi <= near;
+    const dxEnd = (cx + 1) * cs - xi <= near ? 1 : 0;
     let found = 0;
-    for (let dx = 0; dx <= 1; dx++) {
+    for (let dx = 0; dx <= dxEnd; dx++) {
       const nx = cx + dx;
       const hx = Math.imul(nx, HASH_X);
       for (let dy = dx === 0 ? 0 : -1; dy <= 1; dy++) {
+        if ((dy === -1 && !lowY) || (dy === 1 && !highY)) continue;
         const ny = cy + dy;
         const hxy = hx ^ Math.imul(ny, HASH_Y);
         for (let dz = dx === 0 && dy === 0 ? 0 : -1; dz <= 1; dz++) {
+          if ((dz === -1 && !lowZ) || (dz === 1 && !highZ)) continue;
           const nz = cz + dz;
           const own = dx === 0 && dy === 0 && dz === 0;
           let j = head[(hxy ^ Math.imul(nz, HASH_Z)) & mask] ?? -1;

@@ -130,6 +130,46 @@ describe('DroneGrid agrees exactly with brute force', () => {
     );
   });
 
+  it('cells of twice the contact distance, as the simulation uses: pairs across every face, one side probed', () => {
+    // Equal radii r, cells of 4r: a drone probes only the neighbour cells on the side it is near, so
+    // pairs straddling faces, edges and corners, just inside and just outside contact, must all hold.
+    const r = 0.35;
+    const cell = 4 * r;
+    const offset = fc.oneof(
+      fc.double({ min: -2 * r, max: 2 * r, noNaN: true }),
+      fc.constantFrom(-2 * r + 1e-12, 2 * r - 1e-12, 1e-12, -1e-12, 0),
+    );
+    fc.assert(
+      fc.property(
+        fc.array(
+          fc.tuple(
+            fc.integer({ min: -3, max: 3 }),
+            fc.integer({ min: -3, max: 3 }),
+            fc.integer({ min: -3, max: 3 }),
+            offset,
+            offset,
+            offset,
+          ),
+          { minLength: 2, maxLength: 60 },
+        ),
+        (drones) => {
+          const n = drones.length;
+          // Each drone near a cell corner (k·cell) plus an offset within the contact distance.
+          const pos = Float64Array.from(
+            drones.flatMap(([i, j, k, a, b, c]) => [i * cell + a, j * cell + b, k * cell + c]),
+          );
+          const radii = new Float64Array(n).fill(r);
+          const skip = new Uint8Array(n);
+          const expected = brutePairs(pos, 3, n, radii, skip);
+          const out = new Int32Array(n * n);
+          const found = new DroneGrid(n, cell).findContacts(pos, 3, n, radii, skip, out);
+          expect(Array.from(out.subarray(0, 2 * found))).toEqual(expected);
+        },
+      ),
+      { numRuns: 500 },
+    );
+  });
+
   it('hundreds of drones in one cell, and non-finite positions', () => {
     const n = 300;
     const pos = new Float64Array(n * 3);
