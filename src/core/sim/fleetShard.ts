@@ -1,14 +1,15 @@
 /**
  * A shard of a simulation's physics on another thread: a `Fleet` that views the buffers of the
- * simulation's own (`SimulationOptions.fleetBuffer`, a `SharedArrayBuffer`) and integrates a range of
- * its drones when the simulation's thread says so, between `Simulation.stepBegin` and `stepEnd`. It
+ * simulation's own (`SimulationOptions.fleetBuffer`, a `SharedArrayBuffer`) and runs a range of its
+ * drones' share of the step (sim/droneSteps.ts: integration, batteries, motor times, accelerations,
+ * reports) when the simulation's thread says so, between `Simulation.stepBegin` and `stepEnd`. It
  * holds no controller, queue or environment: only the vehicle models, built from the same airframes
  * the same way, so its drones' steps are the simulation's own to the bit.
  */
 import type { Airframe } from '../vehicle/airframe.ts';
 import { Fleet, fleetByteLength } from '../vehicle/fleet.ts';
-import { integrateFleet } from '../vehicle/integrator.ts';
 import { buildVehicleModel, type VehicleModel } from '../vehicle/model.ts';
+import { stepDrones } from './droneSteps.ts';
 
 /** Bytes of the buffer `SimulationOptions.fleetBuffer` is asked for by a simulation of `droneCount` drones. */
 export function fleetStorageBytes(droneCount: number): number {
@@ -46,8 +47,11 @@ export class FleetShard {
     return this.fleet.count;
   }
 
-  /** Integrates drones `fromDrone` ≤ d < `toDrone` by one physics step (`Simulation.stepIntegrate`). */
+  /**
+   * Drones `fromDrone` ≤ d < `toDrone`'s share of one physics step (`Simulation.stepIntegrate`,
+   * sim/droneSteps.ts): the integration, batteries, motor times, accelerations and their reports.
+   */
   integrate(fromDrone: number, toDrone: number): void {
-    integrateFleet(this.fleet, this.physicsStepS, fromDrone, toDrone);
+    stepDrones(this.fleet, this.physicsStepS, fromDrone, toDrone);
   }
 }
