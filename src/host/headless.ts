@@ -15,11 +15,11 @@
  * that awaits something outside the simulator — a timer, a file — while other commands are pending
  * lets those commands fly on meanwhile; turn `autoAdvance` off to crank time by hand in that case.)
  */
+import type { Simulation } from '../core/index.ts';
 import {
   BUILT_IN_CONTROLLERS,
   parseScene,
   parseSceneText,
-  Simulation,
   telemetryRow,
   userControllerRegistry,
   type ControllerRegistry,
@@ -28,6 +28,7 @@ import {
 } from '../core/index.ts';
 import { packSnapshot, sceneInfo } from './pack.ts';
 import type { SceneInfo } from './protocol.ts';
+import { simulationOnThisThread } from './shards/shards.ts';
 import { snapshotLength } from './snapshot.ts';
 import { decodeState, type SimulatorState } from './state.ts';
 import {
@@ -42,12 +43,7 @@ import {
 
 export * from './headlessApi.ts';
 
-const ON_THIS_THREAD: SimulationStepping = {
-  build: (scene, options) => {
-    const sim = new Simulation(scene, options);
-    return { sim, step: () => sim.step(), dispose: () => undefined };
-  },
-};
+const ON_THIS_THREAD: SimulationStepping = { build: simulationOnThisThread };
 
 function errorText(error: unknown): string {
   return error instanceof Error ? error.message : String(error);

@@ -1,7 +1,7 @@
 // Shard worker entry when quadsim runs from its TypeScript sources (vitest, tsx): Node's worker
 // threads do not inherit tsx's loader, so this registers it in the worker and loads shardWorker.ts.
 // The built package uses lib/node/shards/shardWorker.js directly. A failure to load is reported in
-// the control block (protocol.ts: FAILED), as shardWorker.ts reports its own.
+// the control block at the places its workerData names (protocol.ts: failedIndex, readyIndex).
 /* global console */
 import { workerData } from 'node:worker_threads';
 import { register } from 'tsx/esm/api';
@@ -12,6 +12,6 @@ try {
 } catch (error) {
   console.error(`quadsim shard worker: ${String(error)}`);
   const control = new Int32Array(workerData.control);
-  Atomics.add(control, 4, 1); // protocol.ts: FAILED
-  Atomics.notify(control, 3); // READY
+  Atomics.add(control, workerData.failedIndex, 1);
+  Atomics.notify(control, workerData.readyIndex);
 }

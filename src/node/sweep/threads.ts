@@ -5,8 +5,8 @@
  * threads start) but travels with every batch (a structured clone of a few kB per batch of runs).
  */
 import { cpus } from 'node:os';
-import { fileURLToPath } from 'node:url';
 import Tinypool from 'tinypool';
+import { workerEntry } from '../workerEntry.ts';
 import type { Plan } from './plan.ts';
 import type { RunResult, RunSpec } from './runs.ts';
 
@@ -25,16 +25,6 @@ export function defaultJobs(): number {
 }
 
 /**
- * The worker module, beside this one: `worker.js` in tsc's output (lib/node/sweep/) and in the
- * bundled CLI (lib/bin/, vite.cli.config.ts: every chunk in one folder), or, from the .ts sources
- * (tests, tsx), a bootstrap that registers tsx in the worker.
- */
-function workerEntry(): string {
-  const self = import.meta.url;
-  return fileURLToPath(new URL(self.endsWith('.ts') ? './worker.dev.mjs' : './worker.js', self));
-}
-
-/**
  * Batches a worker holds at once: the one it runs and the next. Both are sent to the worker thread
  * (tinypool's concurrentTasksPerWorker), so it starts the next as soon as it ends one; with one at a
  * time it waited for this thread to take its answer and send the next, which this thread does only
@@ -50,7 +40,7 @@ export class WorkerThreads {
   constructor(count: number) {
     this.count = count;
     this.#pool = new Tinypool({
-      filename: workerEntry(),
+      filename: workerEntry(import.meta.url, 'worker'),
       minThreads: count,
       maxThreads: count,
       concurrentTasksPerWorker: BATCHES_PER_WORKER,

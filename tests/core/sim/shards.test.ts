@@ -1,7 +1,7 @@
 /**
  * A simulation stepped in parts (`stepBegin`, `stepIntegrate` over drone ranges, `stepEnd`) with a
  * `FleetShard` integrating some ranges on the simulation's own fleet storage gives the same states to
- * the bit as `step()`: the basis of running one simulation on several threads (src/node/shards/).
+ * the bit as `step()`: the basis of running one simulation on several threads (src/host/shards/).
  * Here everything runs on this thread; tests/node/shards.test.ts runs the shards on worker threads.
  */
 import { describe, expect, it } from 'vitest';
@@ -29,18 +29,28 @@ function fingerprint(sim: Simulation): string {
     .join('\n');
 }
 
+/** A `FleetShard` of `scene` on `sim`'s fleet storage. */
+function attachedShard(scene: Scene, sim: Simulation, storage: ArrayBuffer): FleetShard {
+  return new FleetShard(
+    scene.drones.map((d) => d.airframe),
+    scene.physics.gravityMps2,
+    sim.physicsStepS,
+    storage,
+  );
+}
+
+/** A simulation on its own fleet storage and a `FleetShard` attached to it. */
+function attached(scene: Scene): { parts: Simulation; shard: FleetShard } {
+  const storage = new ArrayBuffer(fleetStorageBytes(scene.drones.length));
+  const parts = new Simulation(scene, { fleetBuffer: () => storage });
+  return { parts, shard: attachedShard(scene, parts, storage) };
+}
+
 describe('a simulation stepped in shards', () => {
   it('gives the same bits as step() when ranges are integrated by a FleetShard on its storage', () => {
     const scene = gridScene(10);
     const whole = new Simulation(scene);
-    const storage = new ArrayBuffer(fleetStorageBytes(scene.drones.length));
-    const parts = new Simulation(scene, { fleetBuffer: () => storage });
-    const shard = new FleetShard(
-      scene.drones.map((d) => d.airframe),
-      scene.physics.gravityMps2,
-      parts.physicsStepS,
-      storage,
-    );
+    const { parts, shard } = attached(scene);
     for (const sim of [whole, parts]) sim.submit('all: forward 200');
     for (let k = 0; k < 1500; k++) {
       whole.step();
@@ -61,14 +71,7 @@ describe('a simulation stepped in shards', () => {
     // must take the simulation's dt, not one its fleet would only have set by integrating.
     const scene = gridScene(4);
     const whole = new Simulation(scene);
-    const storage = new ArrayBuffer(fleetStorageBytes(scene.drones.length));
-    const parts = new Simulation(scene, { fleetBuffer: () => storage });
-    const shard = new FleetShard(
-      scene.drones.map((d) => d.airframe),
-      scene.physics.gravityMps2,
-      parts.physicsStepS,
-      storage,
-    );
+    const { parts, shard } = attached(scene);
     for (const sim of [whole, parts]) sim.submit('all: forward 200');
     for (let k = 0; k < 500; k++) {
       whole.step();
@@ -89,12 +92,7 @@ describe('a simulation stepped in shards', () => {
     const sim = new Simulation(scene, { fleetBuffer: () => storage });
     sim.advance(0.1);
     const before = new Uint8Array(storage.slice(0));
-    const shard = new FleetShard(
-      scene.drones.map((d) => d.airframe),
-      scene.physics.gravityMps2,
-      sim.physicsStepS,
-      storage,
-    );
+    const shard = attachedShard(scene, sim, storage);
     expect(shard.droneCount).toBe(3);
     expect(new Uint8Array(storage)).toEqual(before);
   });

@@ -1,5 +1,6 @@
 /**
- * The shared control block between a sharded simulation's thread and its shard workers: one
+ * The shared control block between a sharded simulation's thread and its shard workers (worker_threads
+ * in Node, nested Web Workers in a browser page; nothing here depends on either): one
  * `Int32Array` on a `SharedArrayBuffer`, read and written with `Atomics` only, so no message is sent
  * per physics step.
  *
@@ -57,7 +58,20 @@ export function takeChunk(control: Int32Array, generation: number, chunks: numbe
   }
 }
 
-/** What each shard worker is started with (`workerData`: structured-cloned, the buffers shared). */
+/**
+ * Counts a worker's failure in the control block and wakes the simulation's thread, wherever it waits
+ * (for the workers to be ready, or for a step's chunks).
+ */
+export function reportFailure(control: Int32Array): void {
+  Atomics.add(control, FAILED, 1);
+  Atomics.notify(control, READY);
+  Atomics.notify(control, DONE);
+}
+
+/**
+ * What each shard worker is given (Node: its `workerData`; the browser: its `attach` message;
+ * structured-cloned, the buffers shared).
+ */
 export interface ShardWorkerData {
   /** This worker's index, 0-based. */
   readonly worker: number;
@@ -75,4 +89,10 @@ export interface ShardWorkerData {
   readonly chunkDrones: number;
   /** Checks of the generation before it sleeps in `Atomics.wait` (spinning keeps the wake-up cheap). */
   readonly spinChecks: number;
+  /**
+   * Where a bootstrap that cannot load this module reports its failure (`FAILED`, `READY`): carried
+   * here so a plain JavaScript bootstrap (shardWorker.dev.mjs) holds no copy of the layout.
+   */
+  readonly failedIndex: number;
+  readonly readyIndex: number;
 }
