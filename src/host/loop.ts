@@ -5,15 +5,12 @@
  * catch-up capped so a stalled tab does not spiral), and posts snapshots (at most ~60 per second, in
  * recycled buffers), replies and events. Any exception becomes a `fatal` message and stops the loop.
  */
-import {
-  Simulation,
-  parseSceneText,
-  type ControllerRegistry,
-  type Reply,
-  type Scene,
-} from '../core/index.ts';
+import type { Simulation } from '../core/index.ts';
+import { parseSceneText, type ControllerRegistry, type Reply, type Scene } from '../core/index.ts';
+import type { SimulationStepping } from './headlessApi.ts';
 import { packSnapshot, sceneInfo } from './pack.ts';
 import type { FromSimulation, ToSimulation } from './protocol.ts';
+import { simulationOnThisThread } from './shards/shards.ts';
 import { snapshotLength } from './snapshot.ts';
 
 /** What the loop needs from its host (the worker global scope, the Node server, or a test's fakes). */
@@ -29,7 +26,18 @@ export interface LoopHost {
 export interface LoopOptions {
   /** Builds the simulation of a parsed scene (tests inject failing ones); default `new Simulation(scene)`. */
   readonly createSimulation?: (scene: Scene) => Simulation;
+  /**
+   * How each simulation is built, stepped and released (a host's threads: src/host/shards/); default
+   * one `Simulation` on this thread. Not with `createSimulation`, which wins.
+   */
+  readonly stepping?: SimulationStepping;
 }
+
+/** A built simulation and its release (`SimulationStepping.build`). */
+type Built = ReturnType<SimulationStepping['build']>;
+
+/** One `Simulation` on this thread. */
+const simulationStepping: SimulationStepping = { build: simulationOnThisThread };
 
 /** Ticks at real-time rates, ms (one display frame). */
 export const TICK_INTERVAL_MS = 1000 / 60;
@@ -55,6 +63,8 @@ interface Request {
 
 export class SimulationLoop {
   private sim: Simulation | undefined;
+  /** The running simulation's build: released when another replaces it or the loop fails. */
+  private built: Built | undefined;
   private rate = 1;
   /** Simulated time owed to the wall clock, s. */
   private debtS = 0;
@@ -69,7 +79,7 @@ export class SimulationLoop {
   private stopped = false;
   private allocated = 0;
   private droppedS = 0;
-  private readonly createSimulation: (scene: Scene) => Simulation;
+  private readonly stepping: SimulationStepping;
   /** User controller kinds the host registered (`setControllers`), for the scenes loaded after. */
   private controllers: ControllerRegistry | undefined;
 
@@ -77,10 +87,16 @@ export class SimulationLoop {
     private readonly host: LoopHost,
     options: LoopOptions = {},
   ) {
-    this.createSimulation =
-      options.createSimulation ??
-      ((scene) =>
-        new Simulation(scene, this.controllers === undefined ? {} : { controllers: this.controllers }));
+    const create = options.createSimulation;
+    this.stepping =
+      create === undefined
+        ? (options.stepping ?? simulationStepping)
+        : {
+            build: (scene) => {
+              const sim = create(scene);
+              return { sim, step: () => sim.step(), dispose: () => undefined };
+            },
+          };
     this.lastWallMs = host.now();
     this.lastTickMs = this.lastWallMs;
   }
@@ -151,7 +167,7 @@ export class SimulationLoop {
       this.host.post({ type: 'loaded', requestId, ok: false, problems: parsed.error });
       return;
     }
-    this.replace(requestId, this.createSimulation(parsed.value), 'scene load');
+    this.start(requestId, parsed.value, 'scene load');
   }
 
   private reset(requestId: number): void {
@@ -160,11 +176,28 @@ export class SimulationLoop {
       this.host.post({ type: 'loaded', requestId, ok: false, problems });
       return;
     }
-    this.replace(requestId, this.createSimulation(this.sim.scene), 'reset');
+    this.start(requestId, this.sim.scene, 'reset');
+  }
+
+  /** Builds `scene`'s simulation and swaps it in; one that cannot start leaves the old one running. */
+  private start(requestId: number, scene: Scene, why: string): void {
+    let built: Built;
+    try {
+      built = this.stepping.build(
+        scene,
+        this.controllers === undefined ? {} : { controllers: this.controllers },
+      );
+    } catch (e) {
+      const message = `the simulation could not start: ${e instanceof Error ? e.message : String(e)}`;
+      this.host.post({ type: 'loaded', requestId, ok: false, problems: [{ path: '$', message }] });
+      return;
+    }
+    this.replace(requestId, built, why);
   }
 
   /** Swaps in a new simulation; commands still waiting on the old one are answered with an error. */
-  private replace(requestId: number, next: Simulation, why: string): void {
+  private replace(requestId: number, built: Built, why: string): void {
+    const next = built.sim;
     const old = this.sim;
     if (old !== undefined) {
       this.flush();
@@ -180,6 +213,8 @@ export class SimulationLoop {
       }
       this.requests.clear();
     }
+    this.built?.dispose();
+    this.built = built;
     this.sim = next;
     this.debtS = 0;
     this.lastWallMs = this.host.now();
@@ -343,6 +378,7 @@ export class SimulationLoop {
   private fail(e: unknown): void {
     this.stopped = true;
     this.tickToken++;
+    this.built?.dispose();
     const message = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
     try {
       this.host.post({ type: 'fatal', message });

@@ -221,3 +221,42 @@ describe('SimulationLoop: failures', () => {
     expect(host.posted.length).toBe(count);
   });
 });
+
+describe('SimulationLoop: a host stepping (threads)', () => {
+  it('builds each simulation with it, releases the one replaced, and keeps the old one when a build fails', () => {
+    const built: string[] = [];
+    const released: string[] = [];
+    let failNext = false;
+    const host = new FakeHost();
+    const loop = new SimulationLoop(host, {
+      stepping: {
+        build: (scene, options) => {
+          if (failNext) throw new Error('no shard worker');
+          const sim = new Simulation(scene, options);
+          const name = `sim${String(built.length + 1)}`;
+          built.push(name);
+          return { sim, step: () => sim.step(), dispose: () => void released.push(name) };
+        },
+      },
+    });
+    loop.handle({ type: 'load', requestId: 1, sceneText: DEFAULT });
+    host.advance(200);
+    loop.handle({ type: 'reset', requestId: 2 });
+    expect(built).toEqual(['sim1', 'sim2']);
+    expect(released).toEqual(['sim1']);
+    const running = loop.simulation;
+    failNext = true;
+    loop.handle({ type: 'load', requestId: 3, sceneText: DEFAULT });
+    expect(host.of('loaded').at(-1)).toEqual({
+      type: 'loaded',
+      requestId: 3,
+      ok: false,
+      problems: [{ path: '$', message: 'the simulation could not start: no shard worker' }],
+    });
+    expect(loop.simulation).toBe(running);
+    expect(released).toEqual(['sim1']);
+    host.advance(200);
+    expect(simTime(loop)).toBeGreaterThan(0.1);
+    expect(loop.halted).toBe(false);
+  });
+});
