@@ -16,6 +16,18 @@ import { defineConfig, type Plugin } from 'vite';
 import { zodWithoutJsonSchema } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
+
+/**
+ * Sent with every response of `npm run dev` and `npm start`: the page is cross-origin isolated, so
+ * its simulation runs on several threads (src/worker/shardPool.ts). `Cross-Origin-Resource-Policy:
+ * cross-origin` lets other isolated pages embed or import these files; README "Embedding" says what a
+ * host page needs.
+ */
+const CROSS_ORIGIN_ISOLATION = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+  'Cross-Origin-Resource-Policy': 'cross-origin',
+};
 const scenesDir = join(root, 'scenes');
 
 /** Copies scenes/*.json into the build as `scenes/<name>.json` (the dev server serves them from the root). */
@@ -36,15 +48,23 @@ function scenes(): Plugin {
   };
 }
 
+/** The core has no side effects at import (it is pure by design): its unused modules are dropped. */
+const CORE_IS_PURE = (id: string): false | undefined => (id.includes('/src/core/') ? false : undefined);
+
 export default defineConfig({
   root,
   base: './',
   // Nothing is copied verbatim; the scenes come from the plugin above.
   publicDir: false,
   plugins: [scenes(), zodWithoutJsonSchema()],
-  worker: { format: 'es', plugins: () => [zodWithoutJsonSchema()] },
-  server: { host: '127.0.0.1', port: 5173 },
-  preview: { host: '127.0.0.1', port: 5173 },
+  worker: {
+    format: 'es',
+    plugins: () => [zodWithoutJsonSchema()],
+    // As for the page (below): the shard worker needs only the vehicle model and the integrator.
+    rolldownOptions: { treeshake: { moduleSideEffects: CORE_IS_PURE } },
+  },
+  server: { host: '127.0.0.1', port: 5173, headers: CROSS_ORIGIN_ISOLATION },
+  preview: { host: '127.0.0.1', port: 5173, headers: CROSS_ORIGIN_ISOLATION },
   build: {
     outDir: 'dist',
     emptyOutDir: true,
@@ -65,9 +85,7 @@ export default defineConfig({
       preserveEntrySignatures: 'exports-only',
       // The core is pure by design (no DOM, no globals, nothing done at import): a module of it whose
       // exports nobody uses is dropped, so the page does not carry the scene schema (zod) the worker uses.
-      treeshake: {
-        moduleSideEffects: (id) => (id.includes('/src/core/') ? false : undefined),
-      },
+      treeshake: { moduleSideEffects: CORE_IS_PURE },
       output: {
         entryFileNames: (chunk) => (chunk.name === 'quadsim' ? 'quadsim.js' : 'assets/[name]-[hash].js'),
       },

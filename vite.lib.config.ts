@@ -12,7 +12,10 @@ import { zodWithoutJsonSchema } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
-/** Resolves the page's worker starter (a worker file) to the inline one (a Blob URL). */
+/**
+ * Resolves the worker starters (a worker file beside the script) to the inline ones (a Blob URL): the
+ * page's (the simulation worker) and the simulation worker's (its shard workers, src/worker/shardPool.ts).
+ */
 function inlineWorker(): Plugin {
   return {
     name: 'quadsim-inline-worker',
@@ -20,6 +23,9 @@ function inlineWorker(): Plugin {
     resolveId(source, importer) {
       if (source === './workerSpawn.ts' && importer?.endsWith('/src/app/simulator.ts')) {
         return resolve(root, 'src/app/workerSpawn.inline.ts');
+      }
+      if (source === './shardSpawn.ts' && importer?.endsWith('/src/worker/simWorker.ts')) {
+        return resolve(root, 'src/worker/shardSpawn.inline.ts');
       }
       return undefined;
     },
@@ -31,7 +37,8 @@ export default defineConfig({
   base: './',
   publicDir: false,
   plugins: [inlineWorker(), zodWithoutJsonSchema()],
-  worker: { format: 'es', plugins: () => [zodWithoutJsonSchema()] },
+  // The simulation worker is bundled with these plugins: its shard workers are inlined in it.
+  worker: { format: 'es', plugins: () => [inlineWorker(), zodWithoutJsonSchema()] },
   build: {
     outDir: 'lib/browser',
     emptyOutDir: true,

@@ -39,6 +39,13 @@ export interface SimulatorOptions {
    * registered and any module that failed. Not in remote mode (the server's simulation runs its own).
    */
   readonly controllerModules?: readonly string[];
+  /**
+   * Threads the simulation may run on, 1 … 16: the worker and its shard workers (README,
+   * "Embedding": only in a cross-origin-isolated page; elsewhere one worker, whatever this says). Given,
+   * every scene of at least this many drones is sharded; left out, the worker takes the browser's cores
+   * (at most 8) for scenes of 200 drones or more. Not in remote mode.
+   */
+  readonly threads?: number;
 }
 
 export type LoadResult =

@@ -84,8 +84,12 @@ const server = params.get('server');
 const layout = parseLayoutMode(params.get('ui'));
 // `?controller=<url>` (repeatable): controller modules of this page's origin (the worker refuses others).
 const controllerModules = params.getAll('controller').filter((u) => u.trim() !== '');
+// `?threads=N`: threads the simulation may use when the page is cross-origin isolated (api.ts).
+const threadsText = params.get('threads');
+const threads = threadsText === null || threadsText.trim() === '' ? undefined : Number(threadsText);
 const sim = createSimulator(app, {
   ui: true,
+  ...(threads === undefined ? {} : { threads }),
   ...(controllerModules.length === 0 ? {} : { controllerModules }),
   ...(layout === undefined ? {} : { layout }),
   ...(speed === undefined ? {} : { speed }),

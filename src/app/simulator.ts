@@ -12,6 +12,7 @@ import { mountUi } from './ui/mount.ts';
 import { installStyles } from './ui/styles.ts';
 import { SimulationClient, type SimulationPort } from './simulationClient.ts';
 import { createRemoteClient, resolveServerUrl } from './remoteClient.ts';
+import { pageThreads } from '../worker/workerName.ts';
 import { createSimulationWorker } from './workerSpawn.ts';
 
 /** The default scene (scenes/default.json) as JSON text. */
@@ -22,10 +23,11 @@ const MAX_FRAME_DT_S = 0.1;
 
 /** Starts the simulation worker and routes its messages and failures. */
 function spawnWorker(
+  threads: number | undefined,
   onMessage: (message: FromSimulation) => void,
   onError: (message: string) => void,
 ): SimulationPort {
-  const worker = createSimulationWorker();
+  const worker = createSimulationWorker(threads);
   worker.onmessage = (event: MessageEvent<FromSimulation>) => onMessage(event.data);
   worker.onerror = (event: ErrorEvent) => {
     onError(event.message === '' ? 'the simulation worker failed to start or crashed' : event.message);
@@ -51,7 +53,10 @@ function startClient(options: SimulatorOptions): SimulationClient {
   const { scene, speed, server } = options;
   if (server === undefined) {
     const modules = options.controllerModules ?? [];
-    return new SimulationClient(spawnWorker, {
+    const threads = pageThreads(options.threads);
+    if (options.threads !== undefined && threads === undefined)
+      console.warn(`quadsim: threads must be a whole number 1–16, got ${String(options.threads)}; ignored`);
+    return new SimulationClient((onMessage, onError) => spawnWorker(threads, onMessage, onError), {
       defaultSceneText: DEFAULT_SCENE_TEXT,
       ...(scene === undefined ? {} : { scene }),
       ...(speed === undefined ? {} : { speed }),

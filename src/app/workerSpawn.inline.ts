@@ -4,7 +4,9 @@
  * than the page's, where a worker file could not be started.
  */
 import InlineSimulationWorker from '../worker/simWorker.ts?worker&inline';
+import { simulationWorkerName } from '../worker/workerName.ts';
 
-export function createSimulationWorker(): Worker {
-  return new InlineSimulationWorker();
+/** The simulation worker, asked for `threads` threads (undefined: it chooses; worker/workerName.ts). */
+export function createSimulationWorker(threads?: number): Worker {
+  return new InlineSimulationWorker({ name: simulationWorkerName(threads) });
 }

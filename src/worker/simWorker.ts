@@ -3,7 +3,9 @@
  * `setTimeout`; a zero delay (as fast as possible) goes through a MessageChannel, which browsers do
  * not clamp to 4 ms as they do nested timeouts. Uncaught errors reach the page's `error` handler.
  * A `controllers` message (user controller modules) is handled here, where modules can be imported;
- * the messages after it wait until the modules have loaded.
+ * the messages after it wait until the modules have loaded. In a cross-origin-isolated page the worker
+ * first starts its shard workers (shardPool.ts: the simulation on several threads), the page's
+ * messages waiting meanwhile; it says once in the console how many threads it runs on, and why one.
  */
 import {
   BUILT_IN_CONTROLLERS,
@@ -11,14 +13,21 @@ import {
   type ControllerRegistry,
   type UserController,
 } from '../core/index.ts';
+import type { SimulationStepping } from '../host/headlessApi.ts';
 import { SimulationLoop, type LoopHost } from '../host/loop.ts';
 import type { FromSimulation, ToSimulation } from '../host/protocol.ts';
+import { pooledStepping, SHARD_START_TIMEOUT_MS, ShardPool, threadsPlan } from './shardPool.ts';
+import { createShardWorker } from './shardSpawn.ts';
+import { threadsOfWorkerName } from './workerName.ts';
 
 /**
  * The part of `DedicatedWorkerGlobalScope` used here. Declared narrowly because the root tsconfig
  * has the DOM lib, which conflicts with the webworker lib in one program.
  */
 interface WorkerScope {
+  readonly name: string;
+  readonly crossOriginIsolated?: boolean;
+  readonly navigator: { readonly hardwareConcurrency?: number };
   onmessage: ((event: MessageEvent<ToSimulation>) => void) | null;
   postMessage(message: FromSimulation, transfer: Transferable[]): void;
 }
@@ -44,25 +53,72 @@ const host: LoopHost = {
   post: (message, transfer) => scope.postMessage(message, transfer ?? []),
 };
 
-const loop = new SimulationLoop(host);
+/** The loop, once the threads are settled (undefined before). */
+let loop: SimulationLoop | undefined;
 
-/** Messages that arrived while controller modules were loading, in order. */
-let waiting: ToSimulation[] | undefined;
+/** Messages that arrived while the threads were starting or controller modules loading, in order. */
+let waiting: ToSimulation[] | undefined = [];
 
 scope.onmessage = (event) => {
-  const message = event.data;
-  if (waiting !== undefined) waiting.push(message);
-  else if (message.type === 'controllers') {
-    waiting = [];
-    void loadControllerModules(message.urls).then(({ kinds, problems, registry }) => {
-      if (registry !== undefined) loop.setControllers(registry);
-      host.post({ type: 'controllers', kinds, problems });
-      const queued = waiting ?? [];
-      waiting = undefined;
-      for (const m of queued) loop.handle(m);
-    });
-  } else loop.handle(message);
+  if (waiting !== undefined) waiting.push(event.data);
+  else handle(event.data);
 };
+
+/** Handles one page message on the loop (which exists: `waiting` is undefined). */
+function handle(message: ToSimulation): void {
+  if (loop === undefined) return;
+  const running = loop;
+  if (message.type !== 'controllers') return running.handle(message);
+  waiting = [];
+  void loadControllerModules(message.urls).then(({ kinds, problems, registry }) => {
+    if (registry !== undefined) running.setControllers(registry);
+    host.post({ type: 'controllers', kinds, problems });
+    release();
+  });
+}
+
+/** Handles the messages that waited, until one makes the rest wait again. */
+function release(): void {
+  const queued = waiting ?? [];
+  waiting = undefined;
+  while (queued.length > 0 && waiting === undefined) {
+    const next = queued.shift();
+    if (next !== undefined) handle(next);
+  }
+  if (waiting !== undefined) (waiting as ToSimulation[]).unshift(...queued);
+}
+
+/** The stepping on shard workers when the page allows them, else undefined (one worker); said once. */
+async function startThreads(): Promise<SimulationStepping | undefined> {
+  const asked = threadsOfWorkerName(scope.name);
+  if (typeof asked === 'object') console.warn(`quadsim: ${asked.problem}; threads chosen by the worker`);
+  const plan = threadsPlan({
+    isolated: scope.crossOriginIsolated === true,
+    cores: scope.navigator.hardwareConcurrency,
+    asked: typeof asked === 'number' ? asked : undefined,
+  });
+  if ('why' in plan) {
+    console.info(`quadsim: one simulation worker (${plan.why})`);
+    return undefined;
+  }
+  try {
+    const pool = await ShardPool.start(plan.threads - 1, createShardWorker, SHARD_START_TIMEOUT_MS);
+    console.info(
+      `quadsim: simulation on up to ${String(plan.threads)} threads (${String(plan.threads - 1)} shard workers) for scenes of ${String(plan.minDrones)} drones or more`,
+    );
+    return pooledStepping(pool, plan, (line) => console.info(line));
+  } catch (error) {
+    console.info(
+      `quadsim: one simulation worker (${error instanceof Error ? error.message : String(error)})`,
+    );
+    return undefined;
+  }
+}
+
+void startThreads().then((stepping) => {
+  loop = new SimulationLoop(host, stepping === undefined ? {} : { stepping });
+  release();
+});
 
 /**
  * Imports each controller module (same origin as the page only) and collects its kinds: the module's

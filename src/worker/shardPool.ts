@@ -1,0 +1,164 @@
+/**
+ * The page's simulation on several threads: in a cross-origin-isolated page (`crossOriginIsolated`,
+ * so `SharedArrayBuffer` and `Atomics.wait` in workers), the simulation worker starts shard workers
+ * (nested Web Workers, shardWorker.ts) once, and every simulation of enough drones is sharded over
+ * them (src/host/shards/shards.ts, the protocol Node's `--threads` uses): the same bits as one thread.
+ * Anything short of that — no isolation, one core, a worker that does not start — is one worker, as
+ * without this module, and is said once in the console.
+ *
+ * A worker has to be running before the simulation worker may block waiting for it (a browser starts a
+ * nested worker through its parent's event loop), hence the pool: started and awaited once, while the
+ * simulation worker holds the page's first messages; each simulation then hands its buffers to the
+ * waiting workers in an `attach` message and blocks only until they say ready in the control block.
+ */
+import type { SimulationStepping } from '../host/headlessApi.ts';
+import {
+  createShardedSimulationWith,
+  simulationOnThisThread,
+  type ShardedSimulation,
+  type StartShardWorkers,
+} from '../host/shards/shards.ts';
+import type { FromShard, ToShard } from './shardWorker.ts';
+import { MAX_PAGE_THREADS } from './workerName.ts';
+
+/**
+ * Fewest drones a scene needs to be sharded when the page leaves the threads to the worker: below, the
+ * per-step hand-over costs about what the split integration saves (docs/benchmarks.md, "Threads").
+ */
+export const MIN_SHARDED_DRONES = 200;
+
+/** Most threads chosen without a page option (cores beyond give a step little: docs/benchmarks.md). */
+export const MAX_AUTO_THREADS = 8;
+
+/** Longest wait for the shard workers to load, ms; then the page runs on one worker. */
+export const SHARD_START_TIMEOUT_MS = 15_000;
+
+/** What the simulation worker needs to know of its page. */
+export interface ThreadsContext {
+  /** `crossOriginIsolated` of the worker's global scope. */
+  readonly isolated: boolean;
+  /** `navigator.hardwareConcurrency` (undefined when the browser does not say). */
+  readonly cores: number | undefined;
+  /** The page's `threads` option (undefined: chosen here). */
+  readonly asked: number | undefined;
+}
+
+/** How many threads to run on, and from how many drones; or why one worker. */
+export function threadsPlan(
+  context: ThreadsContext,
+): { readonly threads: number; readonly minDrones: number } | { readonly why: string } {
+  if (!context.isolated || typeof SharedArrayBuffer === 'undefined')
+    return { why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)' };
+  if (context.asked !== undefined)
+    return context.asked === 1
+      ? { why: 'the page asked for one thread' }
+      : { threads: context.asked, minDrones: context.asked };
+  const cores = context.cores ?? 1;
+  const threads = Math.min(MAX_AUTO_THREADS, MAX_PAGE_THREADS, Math.floor(cores));
+  if (!(threads >= 2)) return { why: `the browser reports ${String(context.cores ?? 'no')} cores` };
+  return { threads, minDrones: MIN_SHARDED_DRONES };
+}
+
+/** The shard workers, started and loaded, waiting for a simulation to attach to. */
+export class ShardPool {
+  private closed = false;
+
+  private constructor(private readonly workers: readonly Worker[]) {}
+
+  /**
+   * Starts `count` workers with `spawn` and waits until each has loaded; rejects (and ends every one)
+   * when one fails to start or to load within `timeoutMs`.
+   */
+  static start(count: number, spawn: (name: string) => Worker, timeoutMs: number): Promise<ShardPool> {
+    const workers: Worker[] = [];
+    return new Promise<ShardPool>((resolve, reject) => {
+      let loaded = 0;
+      let settled = false;
+      const settle = (problem: string | undefined): void => {
+        if (settled) return;
+        settled = true;
+        clearTimeout(timer);
+        for (const w of workers) w.onmessage = w.onerror = w.onmessageerror = null;
+        if (problem === undefined) resolve(new ShardPool(workers));
+        else {
+          for (const w of workers) w.terminate();
+          reject(new Error(problem));
+        }
+      };
+      const timer = setTimeout(
+        () => settle(`the shard workers did not load in ${String(timeoutMs / 1000)} s`),
+        timeoutMs,
+      );
+      try {
+        for (let i = 0; i < count; i++) {
+          const worker = spawn(`quadsim-shard-${String(i)}`);
+          worker.onmessage = (event: MessageEvent<FromShard>) => {
+            if (event.data.type === 'ready' && ++loaded === count) settle(undefined);
+          };
+          worker.onerror = (event: ErrorEvent) =>
+            settle(`shard worker ${String(i)} failed to start${event.message ? `: ${event.message}` : ''}`);
+          worker.onmessageerror = () =>
+            settle(`shard worker ${String(i)} sent a message that cannot be read`);
+          workers.push(worker);
+        }
+      } catch (error) {
+        settle(`a shard worker could not be created: ${String(error)}`);
+      }
+    });
+  }
+
+  /** Workers in the pool (0 once closed). */
+  get size(): number {
+    return this.closed ? 0 : this.workers.length;
+  }
+
+  /** Hands one simulation's shards to the first `data.length` workers (shards.ts `StartShardWorkers`). */
+  readonly attach: StartShardWorkers = (data) => {
+    if (this.closed || data.length > this.workers.length)
+      throw new Error(`the pool has ${String(this.size)} shard workers, ${String(data.length)} asked`);
+    data.forEach((d, i) => {
+      const message: ToShard = { type: 'attach', data: d };
+      this.workers[i]?.postMessage(message);
+    });
+    // After the control block's exit the workers return to their event loops, ready for the next one.
+    return { release: () => undefined };
+  };
+
+  /** Ends every worker. */
+  close(): void {
+    this.closed = true;
+    for (const w of this.workers) w.terminate();
+  }
+}
+
+/**
+ * The loop's stepping on the pool: scenes of at least `minDrones` drones on `threads` threads, the
+ * others (and every one after the pool failed, which `log` says once) on this worker alone. One
+ * simulation holds the pool at a time: building the next releases the last first.
+ */
+export function pooledStepping(
+  pool: ShardPool,
+  plan: { readonly threads: number; readonly minDrones: number },
+  log: (line: string) => void,
+): SimulationStepping {
+  let current: ShardedSimulation | undefined;
+  return {
+    build: (scene, options) => {
+      current?.dispose();
+      current = undefined;
+      const threads = Math.min(plan.threads, pool.size + 1);
+      if (threads < 2 || scene.drones.length < plan.minDrones) return simulationOnThisThread(scene, options);
+      try {
+        current = createShardedSimulationWith(scene, options, { threads }, pool.attach);
+      } catch (error) {
+        pool.close();
+        log(`quadsim: the shard workers failed (${String(error)}); one simulation worker from now on`);
+        return simulationOnThisThread(scene, options);
+      }
+      log(
+        `quadsim: '${scene.metadata.name}' (${String(scene.drones.length)} drones) on ${String(current.threads)} threads`,
+      );
+      return current;
+    },
+  };
+}

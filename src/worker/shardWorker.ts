@@ -1,0 +1,37 @@
+/**
+ * A shard worker of the page's simulation worker (a nested module Web Worker, started by
+ * shardPool.ts in a cross-origin-isolated page): says `ready` once loaded, then runs `runShard`
+ * (src/host/shards/shardLoop.ts) for every `attach` message, one simulation at a time, until that
+ * simulation ends it. Anything else is logged and ignored.
+ */
+import { reportFailure, type ShardWorkerData } from '../host/shards/protocol.ts';
+import { runShard, shardDataProblem } from '../host/shards/shardLoop.ts';
+
+/** The messages between the simulation worker and a shard worker. */
+export type ToShard = { readonly type: 'attach'; readonly data: ShardWorkerData };
+export type FromShard = { readonly type: 'ready' };
+
+/** The part of `DedicatedWorkerGlobalScope` used here (the root tsconfig has the DOM lib). */
+interface ShardScope {
+  onmessage: ((event: MessageEvent<unknown>) => void) | null;
+  postMessage(message: FromShard): void;
+}
+
+const scope = globalThis as unknown as ShardScope;
+
+scope.onmessage = (event) => {
+  const message = event.data as Partial<ToShard> | null;
+  const data: unknown = typeof message === 'object' && message !== null ? message.data : undefined;
+  const problem = message?.type === 'attach' ? shardDataProblem(data) : 'not an attach message';
+  if (problem !== undefined) {
+    console.error(`quadsim shard worker: ignored a message (${problem})`);
+    // A control block it could still report to: the simulation's thread hears of it at once.
+    const control: unknown =
+      typeof data === 'object' && data !== null ? (data as { control?: unknown }).control : undefined;
+    if (control instanceof SharedArrayBuffer && control.byteLength >= 32)
+      reportFailure(new Int32Array(control, 0, 8));
+    return;
+  }
+  runShard(data as ShardWorkerData, (line) => console.error(line));
+};
+scope.postMessage({ type: 'ready' });

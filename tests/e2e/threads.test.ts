@@ -1,0 +1,114 @@
+/**
+ * The page's simulation on several threads (src/worker/shardPool.ts): served with the cross-origin
+ * isolation headers (`vite preview`, vite.config.ts), `?threads=2` runs a scene of 12 drones on the
+ * simulation worker and one shard worker and says so in the console; the same page without the headers
+ * (they are taken off its document here) is not isolated and runs one worker, as before, and says why.
+ * After the same commands and the same 40 control periods, both pages hold the same drone states to
+ * the last bit (each number as JSON, which writes the shortest text that reads back to the same double).
+ */
+import type { ConsoleMessage, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { firstDroneOf, sceneFile } from '../support/scenes.ts';
+import { launch, pollUntil, waitForSimulator, type Browser, type QuadsimWindow } from './browser.ts';
+
+const PERIODS = 40;
+
+let browser: Browser | undefined;
+const base = new URL(inject('baseUrl'));
+
+beforeAll(async () => {
+  browser = await launch();
+});
+
+afterAll(async () => {
+  if (browser !== undefined && browser.problems.length > 0) console.log(browser.problems.join('\n'));
+  await browser?.close();
+});
+
+/** turbulence.json with 12 drones on a 3 m grid (the wind differs per drone: the states differ). */
+function gridScene(): object {
+  const file = sceneFile('turbulence');
+  const template = firstDroneOf(file);
+  file.initial.drones = Array.from({ length: 12 }, (_, i) => ({
+    ...template,
+    id: `d${String(i)}`,
+    position: { x: (i % 4) * 3, y: Math.floor(i / 4) * 3, z: 0 },
+  }));
+  return file;
+}
+
+interface Flown {
+  readonly isolated: boolean;
+  readonly log: readonly string[];
+  readonly states: string;
+  readonly timeS: number;
+}
+
+/** Opens the page (its document's isolation headers removed unless `isolated`), flies the scene paused. */
+async function fly(isolated: boolean): Promise<Flown> {
+  if (browser === undefined) throw new Error('no browser');
+  const page: Page = await browser.newPage();
+  const log: string[] = [];
+  page.on('console', (m: ConsoleMessage) => {
+    if (m.text().startsWith('quadsim:')) log.push(m.text());
+  });
+  const url = new URL('index.html?threads=2&speed=0', base).href;
+  if (!isolated)
+    await page.route(url, async (route) => {
+      const response = await route.fetch();
+      const headers = { ...response.headers() };
+      delete headers['cross-origin-opener-policy'];
+      delete headers['cross-origin-embedder-policy'];
+      await route.fulfill({ response, headers });
+    });
+  await page.goto(url);
+  await waitForSimulator(page);
+  const pageIsolated = await page.evaluate(() => crossOriginIsolated);
+  const ok = await page.evaluate(async (scene) => {
+    const sim = (window as QuadsimWindow).quadsim;
+    if (sim === undefined) return false;
+    sim.setSpeed(0);
+    return (await sim.loadScene(scene)).ok;
+  }, gridScene());
+  expect(ok).toBe(true);
+  await page.evaluate((periods) => {
+    const sim = (window as QuadsimWindow).quadsim;
+    void sim?.command('all: takeoff');
+    void sim?.command('d3: forward 100');
+    for (let i = 0; i < periods; i++) sim?.step();
+  }, PERIODS);
+  const timeS = await pollUntil(
+    () => page.evaluate(() => (window as QuadsimWindow).quadsim?.getState().timeS ?? -1),
+    (t) => t >= PERIODS * 0.02 - 1e-9,
+    60_000,
+  );
+  const states = await page.evaluate(() =>
+    JSON.stringify((window as QuadsimWindow).quadsim?.getState().drones),
+  );
+  await page.close();
+  return { isolated: pageIsolated, log, states, timeS };
+}
+
+describe('the page on several threads', () => {
+  it('runs on 2 threads when isolated, on one worker when not, to the same bits', async () => {
+    const threaded = await fly(true);
+    const single = await fly(false);
+    expect(threaded.isolated).toBe(true);
+    expect(single.isolated).toBe(false);
+    expect(threaded.log).toContain(
+      'quadsim: simulation on up to 2 threads (1 shard workers) for scenes of 2 drones or more',
+    );
+    expect(threaded.log.some((l) => /\(12 drones\) on 2 threads$/.test(l))).toBe(true);
+    expect(single.log).toEqual([
+      'quadsim: one simulation worker (the page is not cross-origin isolated (docs/embedding: COOP and COEP headers))',
+    ]);
+    expect(threaded.timeS).toBeCloseTo(PERIODS * 0.02, 9);
+    expect(single.timeS).toBe(threaded.timeS);
+    // They flew: every drone left the ground, and the states are not all alike.
+    const drones = JSON.parse(threaded.states) as { position: number[] }[];
+    expect(drones).toHaveLength(12);
+    for (const d of drones) expect(d.position[2]).toBeGreaterThan(0.05);
+    expect(new Set(drones.map((d) => d.position[0])).size).toBeGreaterThan(4);
+    expect(threaded.states).toBe(single.states);
+  });
+});
