@@ -4,16 +4,19 @@
  * lines go out at 10 Hz on a schedule of their own that does not drift. `startServer` is the
  * programmatic entry (tests, the benchmark, the remote view that attaches to the same simulation);
  * serveMain.ts is the command line. `resetDrones` puts crashed or emptied drones back at their start.
+ * With `threads` > 1 the physics runs on worker threads as `quadsim run --threads` does
+ * (shards/shardedSimulation.ts): the same bits as one thread.
  */
 import { createSocket, type Socket } from 'node:dgram';
 import {
-  Simulation,
   formatSceneProblems,
   parseSceneText,
   type Reply,
   type Scene,
   type SimEvent,
+  type Simulation,
 } from '../core/index.ts';
+import { createShardedSimulation, threadsProblem } from './shards/shardedSimulation.ts';
 import { resolveAddresses } from './tello/addresses.ts';
 import { TelloEndpoint, type BridgeHost } from './tello/endpoint.ts';
 import { VideoStreams, type VideoOptions } from './video/streams.ts';
@@ -59,6 +62,8 @@ export interface ServerOptions {
   readonly seed?: number;
   /** `streamon` sends the onboard camera's video (src/node/video; starts headless Chromium). */
   readonly video?: VideoOptions;
+  /** Threads the physics runs on, 1 … 64 (default 1; shards/shardedSimulation.ts). */
+  readonly threads?: number;
 }
 
 /** Where one drone listens. */
@@ -92,6 +97,8 @@ export interface RunningServer {
   readonly settings: ServerSettings;
   /** The simulation the server steps (read it freely; submit commands through `submit`). */
   readonly simulation: Simulation;
+  /** Threads its physics runs on (fewer than asked when the scene has fewer drones). */
+  readonly threads: number;
   /** Submits a command line of the command language; resolves with its reply when it comes. */
   submit(line: string): Promise<Reply>;
   /** Calls `cb` after every tick of the loop; returns a function that unsubscribes. */
@@ -148,12 +155,17 @@ export async function startServer(options: ServerOptions): Promise<RunningServer
     if (!parsed.ok) throw new Error(formatSceneProblems(parsed.error));
     scene = parsed.value;
   } else scene = options.scene;
-  const sim = new Simulation(scene, options.seed === undefined ? {} : { seed: options.seed });
+  const threadsRefusal = threadsProblem(options.threads ?? 1);
+  if (threadsRefusal !== undefined) throw new Error(`threads: ${threadsRefusal}`);
   const addresses = resolveAddresses(
-    sim.drones.map((d) => d.id),
+    scene.drones.map((d) => d.id),
     options.addresses ?? {},
   );
   if (!addresses.ok) throw new Error(addresses.error.join('\n'));
+  const sharded = createShardedSimulation(scene, options.seed === undefined ? {} : { seed: options.seed }, {
+    threads: options.threads ?? 1,
+  });
+  const sim = sharded.sim;
 
   const waiting = new Map<number, (reply: Reply) => void>();
   let tickReplies: Reply[] = [];
@@ -206,7 +218,13 @@ export async function startServer(options: ServerOptions): Promise<RunningServer
     stateRateHz: options.stateRateHz ?? TELLO_DEFAULTS.stateRateHz,
   };
   // The renderer first: when it cannot start, nothing is bound yet.
-  const video = options.video === undefined ? undefined : await VideoStreams.start(sim, options.video);
+  let video: VideoStreams | undefined;
+  try {
+    video = options.video === undefined ? undefined : await VideoStreams.start(sim, options.video);
+  } catch (e) {
+    sharded.dispose();
+    throw e;
+  }
   const endpointOptions = {
     statePort: settings.statePort,
     videoPort: settings.videoPort,
@@ -224,6 +242,7 @@ export async function startServer(options: ServerOptions): Promise<RunningServer
   } catch (e) {
     await Promise.all(sockets.map((s) => new Promise<void>((r) => s.close(() => r()))));
     await video?.close();
+    sharded.dispose();
     throw e;
   }
 
@@ -281,6 +300,7 @@ export async function startServer(options: ServerOptions): Promise<RunningServer
     endpoints: listed,
     settings,
     simulation: sim,
+    threads: sharded.threads,
     video,
     submit: (line) => new Promise<Reply>((resolve) => submitLine(line, resolve)),
     onTick(cb) {
@@ -317,6 +337,7 @@ export async function startServer(options: ServerOptions): Promise<RunningServer
       if (closed) return;
       closed = true;
       if (timer !== undefined) clearTimeout(timer);
+      sharded.dispose();
       await video?.close();
       await Promise.all(sockets.map((s) => new Promise<void>((r) => s.close(() => r()))));
     },

@@ -12,13 +12,16 @@ import { parseVerbArgs, portSpec, readOption, reportProblems, SEED_SPEC } from '
 import { readTextFile } from './files.ts';
 import { parseHostName, parseOrigin, type AccessOptions } from './remote/access.ts';
 import { startServer, TELLO_DEFAULTS, type ResetReport, type RunningServer } from './serve.ts';
+import { MAX_THREADS } from './shards/shardedSimulation.ts';
 import { parseAddressOptions } from './tello/addresses.ts';
 import { DEFAULT_DIST_DIR } from './video/renderer.ts';
 import type { VideoOptions } from './video/streams.ts';
 
 const SERVE_USAGE = `usage: quadsim serve <scene.json> [--address <drone>=<ip> …] [--port 8889] [--state-port 8890]
-       [--idle-land 15] [--seed <n>] [--http <port> [--http-address 127.0.0.1] [--allow-origin <origin> …]
+       [--idle-land 15] [--seed <n>] [--threads <n>] [--http <port> [--http-address 127.0.0.1] [--allow-origin <origin> …]
        [--allow-host <name> …] [--no-token]] [--video [--chromium /usr/bin/chromium]]
+  --threads <n>            threads the physics runs on, 1–${String(MAX_THREADS)} (default 1): the drones' steps
+                           split over worker threads, the same bits as one thread (docs/benchmarks.md)
   --http <port>            serve the page and its WebSocket (0: a free port); the printed URL carries
                            the access token that commands need (watching and reads do not)
   --http-address <ip>      the address the page is served on (default 127.0.0.1)
@@ -115,6 +118,7 @@ export async function serveMain(argv: readonly string[], attachHttp?: HttpAttach
       'state-port': { type: 'string' },
       'idle-land': { type: 'string' },
       seed: { type: 'string' },
+      threads: { type: 'string' },
       http: { type: 'string' },
       'http-address': { type: 'string' },
       'allow-origin': { type: 'string', multiple: true },
@@ -154,6 +158,11 @@ export async function serveMain(argv: readonly string[], attachHttp?: HttpAttach
     problems.push('--chromium: only with --video (the Chromium it renders in)');
   const idle = readOption(values['idle-land'], IDLE_LAND_SPEC, problems) ?? TELLO_DEFAULTS.idleLandS;
   const seed = readOption(values.seed, SEED_SPEC, problems);
+  const threads = readOption(
+    values.threads,
+    { option: 'threads', range: { min: 1, max: MAX_THREADS }, unit: '', integer: true },
+    problems,
+  );
   const addresses = parseAddressOptions(values.address ?? []);
   if (!addresses.ok) problems.push(...addresses.error);
   const scene = readTextFile(scenePath, 'scene');
@@ -169,6 +178,7 @@ export async function serveMain(argv: readonly string[], attachHttp?: HttpAttach
       statePort,
       idleLandS: idle,
       ...(seed === undefined ? {} : { seed }),
+      ...(threads === undefined ? {} : { threads }),
       ...(values.video === true ? { video: videoOptions(values.chromium) } : {}),
     });
   } catch (e) {
@@ -188,6 +198,7 @@ export async function serveMain(argv: readonly string[], attachHttp?: HttpAttach
     process.stdout.write(
       `${e.droneId}: udp ${e.address}:${String(e.port)} (state to the client's port ${String(statePort)})\n`,
     );
+  if (server.threads > 1) process.stdout.write(`physics: ${String(server.threads)} threads\n`);
   if (server.video !== undefined)
     process.stdout.write(
       `video: streamon sends the onboard camera to the client's UDP 11111 (960x720, ${server.video.encoder})\n`,

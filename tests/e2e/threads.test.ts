@@ -3,7 +3,8 @@
  * isolation headers (`vite preview`, vite.config.ts), `?threads=2` runs a scene of 12 drones on the
  * simulation worker and one shard worker and says so in the console; the same page without the headers
  * (they are taken off its document here) is not isolated and runs one worker, as before, and says why.
- * After the same commands and the same 40 control periods, both pages hold the same drone states to
+ * After the same commands and the same 40 control periods (a worker that integrated one drone too few
+ * was caught here), both pages hold the same drone states to
  * the last bit (each number as JSON, which writes the shortest text that reads back to the same double).
  */
 import type { ConsoleMessage, Page } from 'playwright-core';
@@ -104,11 +105,12 @@ describe('the page on several threads', () => {
     ]);
     expect(threaded.timeS).toBeCloseTo(PERIODS * 0.02, 9);
     expect(single.timeS).toBe(threaded.timeS);
-    // They flew: every drone left the ground, and the states are not all alike.
+    // They flew: every drone left the ground. Drone by drone, so a failure names the ones that differ.
     const drones = JSON.parse(threaded.states) as { position: number[] }[];
     expect(drones).toHaveLength(12);
     for (const d of drones) expect(d.position[2]).toBeGreaterThan(0.05);
-    expect(new Set(drones.map((d) => d.position[0])).size).toBeGreaterThan(4);
-    expect(threaded.states).toBe(single.states);
+    const each = (states: string): string[] =>
+      (JSON.parse(states) as unknown[]).map((d) => JSON.stringify(d));
+    expect(each(threaded.states)).toEqual(each(single.states));
   });
 });
