@@ -6,10 +6,13 @@
  * Anything short of that — no isolation, one core, a worker that does not start — is one worker, as
  * without this module, and is said once in the console.
  *
- * A worker has to be running before the simulation worker may block waiting for it (a browser starts a
- * nested worker through its parent's event loop), hence the pool: started and awaited once, while the
- * simulation worker holds the page's first messages; each simulation then hands its buffers to the
- * waiting workers in an `attach` message and blocks only until they say ready in the control block.
+ * A worker has to be running, and reached by its parent's messages, before the simulation worker may
+ * block waiting for it: Chromium starts a nested worker, and connects its parent's messages to it,
+ * through the parent's event loop (a simulation built in the same task as the last worker's `ready`
+ * waited 60 s for workers that never got its `attach`). Hence the pool: started once, while the
+ * simulation worker holds the page's first messages, and ready when every worker has answered a
+ * `ping` sent after its `ready`; each simulation then hands its buffers to the waiting workers in an
+ * `attach` message and blocks only until they say ready in the control block.
  */
 import type { SimulationStepping } from '../host/headlessApi.ts';
 import {
@@ -32,6 +35,9 @@ export const MAX_AUTO_THREADS = 8;
 
 /** Longest wait for the shard workers to load, ms; then the page runs on one worker. */
 export const SHARD_START_TIMEOUT_MS = 15_000;
+
+/** Longest wait for loaded shard workers to take a simulation, ms (they answer in milliseconds). */
+const ATTACH_TIMEOUT_MS = 5000;
 
 /** What the simulation worker needs to know of its page. */
 export interface ThreadsContext {
@@ -73,6 +79,7 @@ export class ShardPool {
     const workers: Worker[] = [];
     return new Promise<ShardPool>((resolve, reject) => {
       let loaded = 0;
+      let answered = 0;
       let settled = false;
       const settle = (problem: string | undefined): void => {
         if (settled) return;
@@ -93,7 +100,10 @@ export class ShardPool {
         for (let i = 0; i < count; i++) {
           const worker = spawn(`quadsim-shard-${String(i)}`);
           worker.onmessage = (event: MessageEvent<FromShard>) => {
-            if (event.data.type === 'ready' && ++loaded === count) settle(undefined);
+            if (event.data.type === 'pong' && ++answered === count) settle(undefined);
+            if (event.data.type !== 'ready' || ++loaded < count) return;
+            const ping: ToShard = { type: 'ping' };
+            for (const w of workers) w.postMessage(ping);
           };
           worker.onerror = (event: ErrorEvent) =>
             settle(`shard worker ${String(i)} failed to start${event.message ? `: ${event.message}` : ''}`);
@@ -149,7 +159,12 @@ export function pooledStepping(
       const threads = Math.min(plan.threads, pool.size + 1);
       if (threads < 2 || scene.drones.length < plan.minDrones) return simulationOnThisThread(scene, options);
       try {
-        current = createShardedSimulationWith(scene, options, { threads }, pool.attach);
+        current = createShardedSimulationWith(
+          scene,
+          options,
+          { threads, startTimeoutMs: ATTACH_TIMEOUT_MS },
+          pool.attach,
+        );
       } catch (error) {
         pool.close();
         log(`quadsim: the shard workers failed (${String(error)}); one simulation worker from now on`);

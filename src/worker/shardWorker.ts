@@ -8,8 +8,11 @@ import { reportFailure, type ShardWorkerData } from '../host/shards/protocol.ts'
 import { runShard, shardDataProblem } from '../host/shards/shardLoop.ts';
 
 /** The messages between the simulation worker and a shard worker. */
-export type ToShard = { readonly type: 'attach'; readonly data: ShardWorkerData };
-export type FromShard = { readonly type: 'ready' };
+export type ToShard =
+  | { readonly type: 'attach'; readonly data: ShardWorkerData }
+  /** Answered with `pong`: the pool's check that its messages reach this worker (shardPool.ts). */
+  | { readonly type: 'ping' };
+export type FromShard = { readonly type: 'ready' } | { readonly type: 'pong' };
 
 /** The part of `DedicatedWorkerGlobalScope` used here (the root tsconfig has the DOM lib). */
 interface ShardScope {
@@ -20,7 +23,8 @@ interface ShardScope {
 const scope = globalThis as unknown as ShardScope;
 
 scope.onmessage = (event) => {
-  const message = event.data as Partial<ToShard> | null;
+  const message = event.data as { type?: unknown; data?: unknown } | null;
+  if (message?.type === 'ping') return scope.postMessage({ type: 'pong' });
   const data: unknown = typeof message === 'object' && message !== null ? message.data : undefined;
   const problem = message?.type === 'attach' ? shardDataProblem(data) : 'not an attach message';
   if (problem !== undefined) {

@@ -54,6 +54,8 @@ export interface ShardOptions {
   readonly spinChecks?: number;
   /** Drones per chunk a thread takes at a time; default `DEFAULT_CHUNK_DRONES`, fewer for small fleets. */
   readonly chunkDrones?: number;
+  /** Longest wait for the workers to be ready, ms; default `WORKER_TIMEOUT_MS`. */
+  readonly startTimeoutMs?: number;
 }
 
 /** How the chunks of the steps so far were shared (`ShardedSimulation.shares`). */
@@ -133,10 +135,14 @@ export function createShardedSimulationWith(
     asked ?? Math.min(DEFAULT_CHUNK_DRONES, Math.ceil(count / (4 * threads))),
     Math.ceil(count / MAX_CHUNKS),
   );
+  const timeoutMs = options.startTimeoutMs ?? WORKER_TIMEOUT_MS;
+  if (!(Number.isFinite(timeoutMs) && timeoutMs > 0))
+    throw new RangeError(`startTimeoutMs must be a positive number of ms, got ${String(timeoutMs)}`);
   const fleet = new SharedArrayBuffer(fleetStorageBytes(count));
   const sim = new ShardStepped(scene, { ...simOptions, fleetBuffer: () => fleet });
   const spinChecks = options.spinChecks ?? DEFAULT_SPIN_CHECKS;
   const barrier = new Barrier(sim, fleet, threads, chunkDrones, spinChecks, start);
+  barrier.awaitReady(timeoutMs);
   sim.barrier = barrier;
   return stepped(
     sim,
@@ -160,6 +166,7 @@ class ShardStepped extends Simulation {
 class Barrier {
   private readonly control: Int32Array;
   private readonly workers: { release(): void };
+  private readonly workerCount: number;
   private readonly count: number;
   private readonly chunks: number;
   private generation = 0;
@@ -194,19 +201,19 @@ class Barrier {
       failedIndex: FAILED,
       readyIndex: READY,
     }));
+    this.workerCount = data.length;
     this.workers = start(data);
-    this.awaitReady(data.length);
   }
 
-  private awaitReady(workerCount: number): void {
+  /** Blocks until every worker is ready; fails (ending them) when one failed or after `timeoutMs`. */
+  awaitReady(timeoutMs: number): void {
     const c = this.control;
-    const deadline = Date.now() + WORKER_TIMEOUT_MS;
+    const deadline = Date.now() + timeoutMs;
     for (;;) {
       const ready = Atomics.load(c, READY);
       if (Atomics.load(c, FAILED) > 0) this.fail('a shard worker failed to start (its message is logged)');
-      if (ready >= workerCount) return;
-      if (Date.now() > deadline)
-        this.fail(`shard workers not ready after ${String(WORKER_TIMEOUT_MS / 1000)} s`);
+      if (ready >= this.workerCount) return;
+      if (Date.now() > deadline) this.fail(`shard workers not ready after ${String(timeoutMs / 1000)} s`);
       Atomics.wait(c, READY, ready, 50);
     }
   }
