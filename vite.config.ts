@@ -13,21 +13,10 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { zodWithoutJsonSchema } from './vite.plugins.ts';
+import { crossOriginIsolation, zodWithoutJsonSchema } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
-/**
- * Sent with every response of `npm run dev` and `npm start`: the page is cross-origin isolated, so
- * its simulation runs on several threads (src/worker/shardPool.ts). `Cross-Origin-Resource-Policy:
- * cross-origin` lets other isolated pages embed or import these files; README "Embedding" says what a
- * host page needs.
- */
-const CROSS_ORIGIN_ISOLATION = {
-  'Cross-Origin-Opener-Policy': 'same-origin',
-  'Cross-Origin-Embedder-Policy': 'require-corp',
-  'Cross-Origin-Resource-Policy': 'cross-origin',
-};
 const scenesDir = join(root, 'scenes');
 
 /** Copies scenes/*.json into the build as `scenes/<name>.json` (the dev server serves them from the root). */
@@ -56,15 +45,15 @@ export default defineConfig({
   base: './',
   // Nothing is copied verbatim; the scenes come from the plugin above.
   publicDir: false,
-  plugins: [scenes(), zodWithoutJsonSchema()],
+  plugins: [scenes(), zodWithoutJsonSchema(), crossOriginIsolation()],
   worker: {
     format: 'es',
     plugins: () => [zodWithoutJsonSchema()],
     // As for the page (below): the shard worker needs only the vehicle model and the integrator.
     rolldownOptions: { treeshake: { moduleSideEffects: CORE_IS_PURE } },
   },
-  server: { host: '127.0.0.1', port: 5173, headers: CROSS_ORIGIN_ISOLATION },
-  preview: { host: '127.0.0.1', port: 5173, headers: CROSS_ORIGIN_ISOLATION },
+  server: { host: '127.0.0.1', port: 5173 },
+  preview: { host: '127.0.0.1', port: 5173 },
   build: {
     outDir: 'dist',
     emptyOutDir: true,

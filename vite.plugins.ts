@@ -3,7 +3,7 @@
  * (vite.lib.config.ts).
  */
 import { readFileSync } from 'node:fs';
-import type { Plugin } from 'vite';
+import type { Connect, Plugin } from 'vite';
 
 /** The zod modules that make up its JSON Schema generator (zod 4). */
 const JSON_SCHEMA_MODULES = ['/zod/v4/core/json-schema-processors.js', '/zod/v4/core/to-json-schema.js'];
@@ -63,5 +63,35 @@ export function zodWithoutJsonSchema(): Plugin {
       if (!JSON_SCHEMA_MODULES.some((m) => file.replaceAll('\\', '/').endsWith(m))) return null;
       return withoutJsonSchema(readFileSync(file, 'utf8'));
     },
+  };
+}
+
+/** The headers that make a page cross-origin isolated, and let isolated pages of other origins embed these files. */
+export const CROSS_ORIGIN_ISOLATION: Readonly<Record<string, string>> = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+  'Cross-Origin-Resource-Policy': 'cross-origin',
+};
+
+/** Pages served without isolation: the embedding demo, a host page as most are (it shows the fallback). */
+const NOT_ISOLATED = /^\/embed(?:\.html)?(?:[?#]|$)/;
+
+/**
+ * `npm run dev` and `npm start` (vite preview) send `CROSS_ORIGIN_ISOLATION` with every response but
+ * embed.html's: the standalone page is then cross-origin isolated and its simulation runs on several
+ * threads (src/worker/shardPool.ts). The demo host stays a plain page — an isolated one embedding the
+ * simulator from another origin loaded 1.4–3.5× slower in headless Chromium (5.9–16.9 s against
+ * 1.8–4.8 s, load average 17) — and its simulators run on one worker each, as in most host pages.
+ */
+export function crossOriginIsolation(): Plugin {
+  const middleware: Connect.NextHandleFunction = (req, res, next) => {
+    if (!NOT_ISOLATED.test(req.url ?? ''))
+      for (const [k, v] of Object.entries(CROSS_ORIGIN_ISOLATION)) res.setHeader(k, v);
+    next();
+  };
+  return {
+    name: 'quadsim-cross-origin-isolation',
+    configureServer: (server) => void server.middlewares.use(middleware),
+    configurePreviewServer: (server) => void server.middlewares.use(middleware),
   };
 }

@@ -208,9 +208,5 @@ describe('the library build (dist/quadsim.js)', () => {
 
 async function browserPage(): Promise<Page> {
   if (browser === undefined) throw new Error('no browser');
-  const page = await browser.newPage();
-  // The demo is cross-origin isolated (vite preview's COOP/COEP): with a cross-origin iframe it loads
-  // 1.4–3.5× slower than without (5.9–16.9 s against 1.8–4.8 s at load average 17), past the 30 s default.
-  page.setDefaultNavigationTimeout(90_000);
-  return page;
+  return browser.newPage();
 }

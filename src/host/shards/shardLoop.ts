@@ -7,6 +7,7 @@
  */
 import { FleetShard, type Airframe } from '../../core/index.ts';
 import {
+  CONTROL_BYTES,
   DONE,
   EXIT_GENERATION,
   GENERATION,
@@ -70,6 +71,7 @@ export function shardDataProblem(value: unknown): string | undefined {
   const v = value as Record<string, unknown>;
   if (!(v['control'] instanceof SharedArrayBuffer) || !(v['fleet'] instanceof SharedArrayBuffer))
     return 'control and fleet must be SharedArrayBuffers';
+  if (v['control'].byteLength < CONTROL_BYTES) return 'control is smaller than a control block';
   if (!Array.isArray(v['airframes'])) return 'airframes must be an array';
   for (const key of ['worker', 'gravityMps2', 'physicsStepS', 'chunkDrones', 'spinChecks'] as const)
     if (typeof v[key] !== 'number' || !Number.isFinite(v[key])) return `${key} must be a finite number`;

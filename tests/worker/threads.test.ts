@@ -1,0 +1,93 @@
+/**
+ * How the page's simulation worker chooses its threads (src/worker/shardPool.ts, workerName.ts): the
+ * page's `threads` option travels in the worker's name; without cross-origin isolation, with one core
+ * or when the page asks for one thread it is one worker; a name it did not write is refused, not
+ * trusted. And the shard worker's message check (src/host/shards/shardLoop.ts) refuses what is not a
+ * shard's data.
+ */
+import { describe, expect, it } from 'vitest';
+import { CONTROL_BYTES } from '../../src/host/shards/protocol.ts';
+import { shardDataProblem } from '../../src/host/shards/shardLoop.ts';
+import { MAX_AUTO_THREADS, MIN_SHARDED_DRONES, threadsPlan } from '../../src/worker/shardPool.ts';
+import { pageThreads, simulationWorkerName, threadsOfWorkerName } from '../../src/worker/workerName.ts';
+
+describe('the simulation worker name', () => {
+  it('carries the thread count and reads it back', () => {
+    expect(threadsOfWorkerName(simulationWorkerName(undefined))).toBeUndefined();
+    expect(threadsOfWorkerName('')).toBeUndefined();
+    for (const n of [1, 2, 16]) expect(threadsOfWorkerName(simulationWorkerName(n))).toBe(n);
+  });
+
+  it('refuses a name it did not write', () => {
+    for (const name of [
+      'quadsim-simulation threads=0',
+      'quadsim-simulation threads=17',
+      'x',
+      'quadsim-simulation threads=2.5',
+    ])
+      expect(threadsOfWorkerName(name)).toHaveProperty('problem');
+  });
+
+  it('takes as a page option only whole numbers 1–16', () => {
+    expect(pageThreads(4)).toBe(4);
+    for (const bad of [0, 17, 2.5, Number.NaN, Number.POSITIVE_INFINITY, '2', undefined, null])
+      expect(pageThreads(bad)).toBeUndefined();
+  });
+});
+
+describe('threadsPlan', () => {
+  it('is one worker without cross-origin isolation, whatever the page asks', () => {
+    expect(threadsPlan({ isolated: false, cores: 8, asked: 4 })).toEqual({
+      why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)',
+    });
+  });
+
+  it('takes the cores, at most 8, for scenes of 200 drones or more', () => {
+    expect(threadsPlan({ isolated: true, cores: 4, asked: undefined })).toEqual({
+      threads: 4,
+      minDrones: MIN_SHARDED_DRONES,
+    });
+    expect(threadsPlan({ isolated: true, cores: 64, asked: undefined })).toEqual({
+      threads: MAX_AUTO_THREADS,
+      minDrones: MIN_SHARDED_DRONES,
+    });
+  });
+
+  it('is one worker on one core, or none said, or when the page asks for one', () => {
+    expect(threadsPlan({ isolated: true, cores: 1, asked: undefined })).toHaveProperty('why');
+    expect(threadsPlan({ isolated: true, cores: undefined, asked: undefined })).toHaveProperty('why');
+    expect(threadsPlan({ isolated: true, cores: 8, asked: 1 })).toEqual({
+      why: 'the page asked for one thread',
+    });
+  });
+
+  it('shards every scene of at least as many drones as the threads the page asks', () => {
+    expect(threadsPlan({ isolated: true, cores: 2, asked: 3 })).toEqual({ threads: 3, minDrones: 3 });
+  });
+});
+
+describe('a shard worker message', () => {
+  const good = {
+    worker: 0,
+    control: new SharedArrayBuffer(CONTROL_BYTES),
+    fleet: new SharedArrayBuffer(64),
+    airframes: [],
+    gravityMps2: 9.81,
+    physicsStepS: 0.001,
+    chunkDrones: 4,
+    spinChecks: 10,
+  };
+
+  it('is taken when it holds a shard', () => {
+    expect(shardDataProblem(good)).toBeUndefined();
+  });
+
+  it('is refused, naming why, when it does not', () => {
+    expect(shardDataProblem(null)).toBe('not an object');
+    expect(shardDataProblem({ ...good, fleet: new ArrayBuffer(64) })).toMatch(/SharedArrayBuffers/);
+    expect(shardDataProblem({ ...good, control: new SharedArrayBuffer(4) })).toMatch(/control block/);
+    expect(shardDataProblem({ ...good, airframes: 'x' })).toMatch(/airframes/);
+    expect(shardDataProblem({ ...good, physicsStepS: Number.NaN })).toMatch(/physicsStepS/);
+    expect(shardDataProblem({ ...good, chunkDrones: 0 })).toMatch(/chunkDrones/);
+  });
+});
