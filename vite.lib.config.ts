@@ -38,7 +38,14 @@ export default defineConfig({
   publicDir: false,
   plugins: [inlineWorker(), zodWithoutJsonSchema()],
   // The simulation worker is bundled with these plugins: its shard workers are inlined in it.
-  worker: { format: 'es', plugins: () => [inlineWorker(), zodWithoutJsonSchema()] },
+  worker: {
+    format: 'es',
+    plugins: () => [inlineWorker(), zodWithoutJsonSchema()],
+    // The core is pure (nothing done at import): the shard worker keeps only the model and integrator.
+    rolldownOptions: {
+      treeshake: { moduleSideEffects: (id) => (id.includes('/src/core/') ? false : undefined) },
+    },
+  },
   build: {
     outDir: 'lib/browser',
     emptyOutDir: true,
