@@ -13,9 +13,10 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { zodWithoutJsonSchema } from './vite.plugins.ts';
+import { crossOriginIsolation, zodWithoutJsonSchema } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
+
 const scenesDir = join(root, 'scenes');
 
 /** Copies scenes/*.json into the build as `scenes/<name>.json` (the dev server serves them from the root). */
@@ -36,13 +37,21 @@ function scenes(): Plugin {
   };
 }
 
+/** The core has no side effects at import (it is pure by design): its unused modules are dropped. */
+const CORE_IS_PURE = (id: string): false | undefined => (id.includes('/src/core/') ? false : undefined);
+
 export default defineConfig({
   root,
   base: './',
   // Nothing is copied verbatim; the scenes come from the plugin above.
   publicDir: false,
-  plugins: [scenes(), zodWithoutJsonSchema()],
-  worker: { format: 'es', plugins: () => [zodWithoutJsonSchema()] },
+  plugins: [scenes(), zodWithoutJsonSchema(), crossOriginIsolation()],
+  worker: {
+    format: 'es',
+    plugins: () => [zodWithoutJsonSchema()],
+    // As for the page (below): the shard worker needs only the vehicle model and the integrator.
+    rolldownOptions: { treeshake: { moduleSideEffects: CORE_IS_PURE } },
+  },
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 5173 },
   build: {
@@ -65,9 +74,7 @@ export default defineConfig({
       preserveEntrySignatures: 'exports-only',
       // The core is pure by design (no DOM, no globals, nothing done at import): a module of it whose
       // exports nobody uses is dropped, so the page does not carry the scene schema (zod) the worker uses.
-      treeshake: {
-        moduleSideEffects: (id) => (id.includes('/src/core/') ? false : undefined),
-      },
+      treeshake: { moduleSideEffects: CORE_IS_PURE },
       output: {
         entryFileNames: (chunk) => (chunk.name === 'quadsim' ? 'quadsim.js' : 'assets/[name]-[hash].js'),
       },
