@@ -35,14 +35,56 @@ export function desiredRates(
   commandedYawRateRadPerS: number | undefined,
   out: DesiredRatesDegPerS,
 ): DesiredRatesDegPerS {
-  out.rollDegPerS = gains.tiltPerS * (rollDesiredDeg - rollRad * DEG_PER_RAD);
-  out.pitchDegPerS = gains.tiltPerS * (pitchDesiredDeg - pitchRad * DEG_PER_RAD);
-  if (commandedYawRateRadPerS === undefined || commandedYawRateRadPerS === 0) {
+  const r = scratch;
+  desiredRatesInto(
+    gains.tiltPerS,
+    gains.yawPerS,
+    rollDesiredDeg,
+    pitchDesiredDeg,
+    rollRad,
+    pitchRad,
+    yawTargetRad,
+    headingUnwrappedRad,
+    commandedYawRateRadPerS ?? 0,
+    r,
+    0,
+  );
+  out.rollDegPerS = r[RATE_ROLL] ?? 0;
+  out.pitchDegPerS = r[RATE_PITCH] ?? 0;
+  out.yawDegPerS = r[RATE_YAW] ?? 0;
+  return out;
+}
+
+const scratch = new Float64Array(3);
+/** Where `desiredRatesInto` writes: roll, pitch and yaw rates, deg/s. */
+export const RATE_ROLL = 0;
+export const RATE_PITCH = 1;
+export const RATE_YAW = 2;
+
+/**
+ * `desiredRates` with the gains ((deg/s)/deg) as numbers and the commanded yaw rate 0 when none,
+ * writing `out[o + RATE_ROLL]`, `[o + RATE_PITCH]`, `[o + RATE_YAW]` (deg/s).
+ */
+export function desiredRatesInto(
+  tiltPerS: number,
+  yawPerS: number,
+  rollDesiredDeg: number,
+  pitchDesiredDeg: number,
+  rollRad: number,
+  pitchRad: number,
+  yawTargetRad: number,
+  headingUnwrappedRad: number,
+  commandedYawRateRadPerS: number,
+  out: Float64Array,
+  o: number,
+): void {
+  out[o + RATE_ROLL] = tiltPerS * (rollDesiredDeg - rollRad * DEG_PER_RAD);
+  out[o + RATE_PITCH] = tiltPerS * (pitchDesiredDeg - pitchRad * DEG_PER_RAD);
+  if (commandedYawRateRadPerS === 0) {
     const maxYaw = CASCADE_LIMITS.maxYawErrorDeg;
     const yawErrorDeg = clamp((yawTargetRad - headingUnwrappedRad) * DEG_PER_RAD, -maxYaw, maxYaw);
-    out.yawDegPerS = gains.yawPerS * yawErrorDeg;
+    out[o + RATE_YAW] = yawPerS * yawErrorDeg;
   } else {
-    out.yawDegPerS = commandedYawRateRadPerS * DEG_PER_RAD;
+    out[o + RATE_YAW] = commandedYawRateRadPerS * DEG_PER_RAD;
   }
-  return out;
 }

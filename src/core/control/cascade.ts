@@ -7,20 +7,38 @@
  *   then the mixer (eqs. 29–32).
  * Split as PX4 splits its controllers, one small unit per loop: positionControl.ts (position →
  * velocity), velocityControl.ts (velocity → tilt and lift), attitudeControl.ts (attitude → rates),
- * rateControl.ts (rates → rotor-speed offsets) and mixer.ts; this file wires them.
+ * rateControl.ts (rates → rotor-speed offsets) and mixer.ts; this file wires them, keeping every
+ * loop's numbers in one Float64Array per controller (the loops' `…Into`/`…Loop` functions work on it).
  * Units follow docs/control.md. For airframes other than Table 2 the outputs are rescaled so each loop
  * keeps the bandwidth Table 4 gives the Table 2 airframe (see `loopScales`).
  */
-import { eulerFromQuaternion, type EulerZyx } from '../math/quaternion.ts';
-import { APC_450_AIRFRAME, REFERENCE_DENSITY_KG_PER_M3 } from '../vehicle/airframe.ts';
+import { EULER_PITCH, EULER_ROLL, EULER_YAW, eulerFromQuaternionInto } from '../math/quaternion.ts';
+import { APC_450_AIRFRAME, REFERENCE_DENSITY_KG_PER_M3, type FrameLayout } from '../vehicle/airframe.ts';
 import { buildVehicleModel, hoverRotorSpeedRadPerS, type VehicleModel } from '../vehicle/model.ts';
-import { desiredRates, type DesiredRatesDegPerS } from './attitudeControl.ts';
+import { desiredRatesInto, RATE_PITCH, RATE_ROLL, RATE_YAW } from './attitudeControl.ts';
 import type { Controller, ControllerInput, ControllerOutput } from './controller.ts';
 import { TABLE_4_GAINS, type CascadeGains } from './gains.ts';
 import { mixRotorSpeeds } from './mixer.ts';
-import { desiredVelocity } from './positionControl.ts';
-import { RateControl, type RotorOffsetsRadPerS } from './rateControl.ts';
-import { VelocityControl, type TiltAndLift } from './velocityControl.ts';
+import { desiredVelocityInto } from './positionControl.ts';
+import {
+  initRateLoop,
+  OFFSET_PITCH,
+  OFFSET_ROLL,
+  OFFSET_YAW,
+  RATE_LOOP_SIZE,
+  rateLimitRadPerS,
+  rateLoop,
+  resetRateLoop,
+} from './rateControl.ts';
+import {
+  initVelocityLoop,
+  resetVelocityLoop,
+  TILT_LIFT,
+  TILT_PITCH,
+  TILT_ROLL,
+  VELOCITY_LOOP_SIZE,
+  velocityLoop,
+} from './velocityControl.ts';
 
 /** Output multipliers that map Table 4 (tuned on Table 2 at ρ0) onto another airframe. */
 export interface LoopScales {
@@ -68,43 +86,87 @@ export function loopScales(model: VehicleModel, controlPeriodS = REFERENCE_PERIO
   return { lift: ratio(0), roll: ratio(1), pitch: ratio(2), yaw: ratio(3) };
 }
 
+// The cascade's block (one Float64Array per controller: the loops' PIDs, the constants it reads every
+// period and its scratch, so a control period reads one object instead of one per loop and gain).
+const VELOCITY = 0;
+const RATES = VELOCITY + VELOCITY_LOOP_SIZE;
+const KP_HORIZONTAL = RATES + RATE_LOOP_SIZE;
+const KP_VERTICAL = KP_HORIZONTAL + 1;
+const KP_TILT = KP_HORIZONTAL + 2;
+const KP_YAW = KP_HORIZONTAL + 3;
+/** The angle loop's lag 1/K_P, s (`leadCompensated`). */
+const LAG_S = KP_HORIZONTAL + 4;
+const SCALE_LIFT = KP_HORIZONTAL + 5;
+const SCALE_ROLL = KP_HORIZONTAL + 6;
+const SCALE_PITCH = KP_HORIZONTAL + 7;
+const SCALE_YAW = KP_HORIZONTAL + 8;
+const GRAVITY = KP_HORIZONTAL + 9;
+const MAX_ROTOR_SPEED = KP_HORIZONTAL + 10;
+const MAX_HORIZONTAL_SPEED = KP_HORIZONTAL + 11;
+const MAX_VERTICAL_SPEED = KP_HORIZONTAL + 12;
+const RATE_LIMIT = KP_HORIZONTAL + 13;
+/** The air density the hover speed below is for, kg/m³ (NaN: none yet). */
+const HOVER_DENSITY = KP_HORIZONTAL + 14;
+const HOVER = KP_HORIZONTAL + 15;
+/** The acceleration feed-forward of the last period, east and north, m/s² (for its rate of change). */
+const LAST_FEED_FORWARD = KP_HORIZONTAL + 16;
+/** Scratch: desired velocity (3), tilt and lift (3), desired rates (3), rotor-speed offsets (3), Euler angles (3). */
+const DESIRED_VELOCITY = LAST_FEED_FORWARD + 2;
+const TILT = DESIRED_VELOCITY + 3;
+const DESIRED_RATES = TILT + 3;
+const OFFSETS = DESIRED_RATES + 3;
+const EULER = OFFSETS + 3;
+const BLOCK_SIZE = EULER + 3;
+
 /**
  * The paper's Table 4 cascade as a `Controller` (kinds `paper-table4` and, with other gains,
  * `cascade-tuned`; see the module comment): every control period `update` reads the state (world ENU
  * position m and velocity m/s, attitude body FLU → world ENU, body rates rad/s) and the setpoint, and
  * writes the four rotor speed commands, rad/s. Angles and rates inside the attitude loops are in
- * degrees and deg/s, as Table 4's gains are.
+ * degrees and deg/s, as Table 4's gains are. Nothing is allocated per period.
  */
 export class CascadeController implements Controller {
-  private readonly velocity: VelocityControl;
-  private readonly rates: RateControl;
-  private readonly scales: LoopScales;
-  private readonly euler: EulerZyx = { roll: 0, pitch: 0, yaw: 0 };
-  private readonly desiredVelocityWorldMps = new Float64Array(3);
-  private readonly tiltAndLift: TiltAndLift = { pitchDeg: 0, rollDeg: 0, liftRadPerS: 0 };
-  private readonly desiredRatesDeg: DesiredRatesDegPerS = { rollDegPerS: 0, pitchDegPerS: 0, yawDegPerS: 0 };
-  private readonly offsets: RotorOffsetsRadPerS = { rollRadPerS: 0, pitchRadPerS: 0, yawRadPerS: 0 };
-  /** The acceleration feed-forward of the last period, world ENU, m/s² (for its rate of change). */
-  private readonly lastFeedForwardMps2 = new Float64Array(2);
+  private readonly s = new Float64Array(BLOCK_SIZE);
+  private readonly frame: FrameLayout;
 
   constructor(
     private readonly model: VehicleModel,
-    private readonly gains: CascadeGains = TABLE_4_GAINS,
+    gains: CascadeGains = TABLE_4_GAINS,
   ) {
-    this.velocity = new VelocityControl(
+    const s = this.s;
+    initVelocityLoop(
+      s,
+      VELOCITY,
       gains.horizontalVelocity,
       gains.verticalVelocity,
       gains.horizontalVelocityIntegralBandMps,
     );
-    this.rates = new RateControl(gains.tiltRate, gains.yawRate, model.maxRotorSpeedRadPerS);
-    this.scales = loopScales(model);
+    initRateLoop(s, RATES, gains.tiltRate, gains.yawRate, model.maxRotorSpeedRadPerS);
+    const scales = loopScales(model);
+    s[KP_HORIZONTAL] = gains.horizontalPosition.kp;
+    s[KP_VERTICAL] = gains.verticalPosition.kp;
+    s[KP_TILT] = gains.tiltAngle.kp;
+    s[KP_YAW] = gains.yawAngle.kp;
+    s[LAG_S] = 1 / gains.tiltAngle.kp;
+    s[SCALE_LIFT] = scales.lift;
+    s[SCALE_ROLL] = scales.roll;
+    s[SCALE_PITCH] = scales.pitch;
+    s[SCALE_YAW] = scales.yaw;
+    s[GRAVITY] = model.gravityMps2;
+    s[MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
+    s[MAX_HORIZONTAL_SPEED] = model.airframe.maxHorizontalSpeedMps;
+    s[MAX_VERTICAL_SPEED] = model.airframe.maxVerticalSpeedMps;
+    s[RATE_LIMIT] = rateLimitRadPerS(model.maxRotorSpeedRadPerS);
+    s[HOVER_DENSITY] = Number.NaN;
+    this.frame = model.airframe.frame;
   }
 
   /** Clears every integrator (the drone left the ground). */
   reset(): void {
-    this.velocity.reset();
-    this.rates.reset();
-    this.lastFeedForwardMps2.fill(0);
+    resetVelocityLoop(this.s, VELOCITY);
+    resetRateLoop(this.s, RATES);
+    this.s[LAST_FEED_FORWARD] = 0;
+    this.s[LAST_FEED_FORWARD + 1] = 0;
   }
 
   /**
@@ -115,64 +177,95 @@ export class CascadeController implements Controller {
    * before bit for bit. World ENU, m/s²; `axis` 0 east, 1 north.
    */
   private leadCompensated(axis: 0 | 1, accelerationMps2: number, periodS: number): number {
-    const last = this.lastFeedForwardMps2[axis] ?? 0;
-    this.lastFeedForwardMps2[axis] = accelerationMps2;
-    const lagS = 1 / this.gains.tiltAngle.kp;
-    return accelerationMps2 + (lagS * (accelerationMps2 - last)) / periodS;
+    const s = this.s;
+    const last = s[LAST_FEED_FORWARD + axis] ?? 0;
+    s[LAST_FEED_FORWARD + axis] = accelerationMps2;
+    return accelerationMps2 + ((s[LAG_S] ?? 0) * (accelerationMps2 - last)) / periodS;
   }
 
   /** One control period: writes the four rotor speed commands (rad/s). */
   update(input: ControllerInput, out: ControllerOutput): void {
-    const g = this.gains;
-    const m = this.model;
-    const { state, setpoint: sp } = input;
-    const e = eulerFromQuaternion(state.attitudeWxyz, 0, this.euler);
+    const s = this.s;
+    const state = input.state;
+    const sp = input.setpoint;
+    eulerFromQuaternionInto(state.attitudeWxyz, 0, s, EULER);
     const heading = state.headingUnwrappedRad;
-    const position = { horizontalPerS: g.horizontalPosition.kp, verticalPerS: g.verticalPosition.kp };
-    const vd = this.desiredVelocityWorldMps;
-    desiredVelocity(position, sp, state.positionWorldM, heading, m.airframe, vd);
+    desiredVelocityInto(
+      s[KP_HORIZONTAL] ?? 0,
+      s[KP_VERTICAL] ?? 0,
+      s[MAX_HORIZONTAL_SPEED] ?? 0,
+      s[MAX_VERTICAL_SPEED] ?? 0,
+      sp,
+      state.positionWorldM,
+      heading,
+      s,
+      DESIRED_VELOCITY,
+    );
     const feedForward = sp.mode === 'position';
     const accel = sp.accelerationFeedForwardWorldMps2;
+    const gravity = s[GRAVITY] ?? 0;
     // A vertical acceleration feed-forward a_z asks for thrust m·(g + a_z): the hover speed × √(1 + a_z/g)
-    // (thrust ∝ ω², paper eq. 4); 1 × hover exactly when there is none.
-    const climbAccel = feedForward ? (accel[2] ?? 0) : 0;
-    const hover =
-      hoverRotorSpeedRadPerS(m, input.airDensityKgPerM3) *
-      Math.sqrt(Math.max(0, 1 + climbAccel / m.gravityMps2));
-    const wMax = m.maxRotorSpeedRadPerS;
+    // (thrust ∝ ω², paper eq. 4); 1 × hover exactly when there is none (then skipped: the same bits).
+    const climbRatio = (feedForward ? (accel[2] ?? 0) : 0) / gravity;
+    const density = input.airDensityKgPerM3;
+    if (density !== s[HOVER_DENSITY]) {
+      s[HOVER_DENSITY] = density;
+      s[HOVER] = hoverRotorSpeedRadPerS(this.model, density);
+    }
+    const hoverInAir = s[HOVER] ?? 0;
+    const hover = climbRatio === 0 ? hoverInAir : hoverInAir * Math.sqrt(Math.max(0, 1 + climbRatio));
+    const wMax = s[MAX_ROTOR_SPEED] ?? 0;
     const accelEast = this.leadCompensated(0, feedForward ? (accel[0] ?? 0) : 0, input.periodS);
     const accelNorth = this.leadCompensated(1, feedForward ? (accel[1] ?? 0) : 0, input.periodS);
-    const tilt = this.velocity.update(
-      vd,
+    velocityLoop(
+      s,
+      VELOCITY,
+      s,
+      DESIRED_VELOCITY,
       state.velocityWorldMps,
       accelEast,
       accelNorth,
-      e.yaw,
-      m.gravityMps2,
+      s[EULER + EULER_YAW] ?? 0,
+      gravity,
       hover,
       wMax,
-      this.scales.lift,
-      this.tiltAndLift,
+      s[SCALE_LIFT] ?? 0,
+      s,
+      TILT,
     );
-    const angles = { tiltPerS: g.tiltAngle.kp, yawPerS: g.yawAngle.kp };
-    const rates = desiredRates(
-      angles,
-      tilt.rollDeg,
-      tilt.pitchDeg,
-      e.roll,
-      e.pitch,
+    desiredRatesInto(
+      s[KP_TILT] ?? 0,
+      s[KP_YAW] ?? 0,
+      s[TILT + TILT_ROLL] ?? 0,
+      s[TILT + TILT_PITCH] ?? 0,
+      s[EULER + EULER_ROLL] ?? 0,
+      s[EULER + EULER_PITCH] ?? 0,
       sp.yawRad,
       heading,
-      feedForward ? undefined : sp.yawRateRadPerS,
-      this.desiredRatesDeg,
+      feedForward ? 0 : sp.yawRateRadPerS,
+      s,
+      DESIRED_RATES,
     );
-    const o = this.rates.update(rates, state.bodyRatesRadPerS, this.scales, this.offsets);
+    rateLoop(
+      s,
+      RATES,
+      s[RATE_LIMIT] ?? 0,
+      s[DESIRED_RATES + RATE_ROLL] ?? 0,
+      s[DESIRED_RATES + RATE_PITCH] ?? 0,
+      s[DESIRED_RATES + RATE_YAW] ?? 0,
+      state.bodyRatesRadPerS,
+      s[SCALE_ROLL] ?? 0,
+      s[SCALE_PITCH] ?? 0,
+      s[SCALE_YAW] ?? 0,
+      s,
+      OFFSETS,
+    );
     mixRotorSpeeds(
-      m.airframe.frame,
-      tilt.liftRadPerS,
-      o.rollRadPerS,
-      o.pitchRadPerS,
-      o.yawRadPerS,
+      this.frame,
+      s[TILT + TILT_LIFT] ?? 0,
+      s[OFFSETS + OFFSET_ROLL] ?? 0,
+      s[OFFSETS + OFFSET_PITCH] ?? 0,
+      s[OFFSETS + OFFSET_YAW] ?? 0,
       wMax,
       out.rotorSpeedsRadPerS,
     );

@@ -20,47 +20,101 @@ export interface PidGains {
 }
 
 /**
+ * Where one PID keeps its numbers in a `Float64Array` block (`PID_SIZE` slots from an offset): the
+ * gains, the output limits, the integral band, the error sum and the previous error. The cascade keeps
+ * all its loops in one block (one object to read per control period instead of one per loop).
+ */
+export const PID_KP = 0;
+export const PID_KI = 1;
+export const PID_KD = 2;
+export const PID_MIN = 3;
+export const PID_MAX = 4;
+export const PID_BAND = 5;
+export const PID_SUM = 6;
+export const PID_PREVIOUS = 7;
+export const PID_SIZE = 8;
+
+/** Writes a fresh PID into `s` at `o` (layout above): sums cleared. */
+export function initPid(
+  s: Float64Array,
+  o: number,
+  gains: PidGains,
+  minOutput = -Infinity,
+  maxOutput = Infinity,
+  integralBand = Infinity,
+): void {
+  s[o + PID_KP] = gains.kp;
+  s[o + PID_KI] = gains.ki;
+  s[o + PID_KD] = gains.kd;
+  s[o + PID_MIN] = minOutput;
+  s[o + PID_MAX] = maxOutput;
+  s[o + PID_BAND] = integralBand;
+  s[o + PID_SUM] = 0;
+  s[o + PID_PREVIOUS] = 0;
+}
+
+/**
+ * One control step of the PID stored in `s` at `o` with error e = desired − actual; returns the new
+ * output (positional form with conditional integration and integral separation, module comment).
+ */
+export function pidUpdate(s: Float64Array, o: number, error: number): number {
+  const e = Number.isFinite(error) ? error : 0;
+  const kp = s[o + PID_KP] ?? 0;
+  const ki = s[o + PID_KI] ?? 0;
+  const kd = s[o + PID_KD] ?? 0;
+  const minOutput = s[o + PID_MIN] ?? -Infinity;
+  const maxOutput = s[o + PID_MAX] ?? Infinity;
+  const errorSum = s[o + PID_SUM] ?? 0;
+  const sum = Math.abs(e) <= (s[o + PID_BAND] ?? Infinity) ? errorSum + e : errorSum;
+  const unclamped = kp * e + ki * sum + kd * (e - (s[o + PID_PREVIOUS] ?? 0));
+  let u = unclamped;
+  if (u > maxOutput) u = maxOutput;
+  else if (u < minOutput) u = minOutput;
+  // Anti-windup: keep the sum only if the output is not pushed further into its limit by it.
+  const winding = (unclamped > maxOutput && e > 0) || (unclamped < minOutput && e < 0);
+  if (!winding) s[o + PID_SUM] = Math.abs(sum) > 1e-30 ? sum : 0;
+  s[o + PID_PREVIOUS] = Math.abs(e) > 1e-30 ? e : 0; // never subnormal (slow arithmetic)
+  return u;
+}
+
+/** Clears the sums of the PID stored in `s` at `o`. */
+export function resetPid(s: Float64Array, o: number): void {
+  s[o + PID_SUM] = 0;
+  s[o + PID_PREVIOUS] = 0;
+}
+
+/**
  * One loop of the cascade: the paper's discrete PID (eqs. 19–20), evaluated in the positional form
  * with output limits, conditional integration and optional integral separation (see the module
  * comment; it equals the paper's incremental eq. 20 whenever nothing saturates). Call
  * `update` once per control period with error = desired − actual, in the loop's own units.
+ * (A block of its own for `pidUpdate`.)
  */
 export class PositionalPid {
-  private errorSum = 0;
-  private previousError = 0;
+  private readonly s = new Float64Array(PID_SIZE);
 
   constructor(
     readonly gains: PidGains,
-    private minOutput = -Infinity,
-    private maxOutput = Infinity,
+    minOutput = -Infinity,
+    maxOutput = Infinity,
     /** Integral separation: the sum only grows while |e| ≤ this (Infinity: always). */
-    private readonly integralBand = Infinity,
-  ) {}
+    integralBand = Infinity,
+  ) {
+    initPid(this.s, 0, gains, minOutput, maxOutput, integralBand);
+  }
 
   /** Moves the output limits (a loop whose output is added to a feed-forward that changes). */
   setLimits(minOutput: number, maxOutput: number): void {
-    this.minOutput = minOutput;
-    this.maxOutput = maxOutput;
+    this.s[PID_MIN] = minOutput;
+    this.s[PID_MAX] = maxOutput;
   }
 
   /** One control step with error e = desired − actual; returns the new output. */
   update(error: number): number {
-    const e = Number.isFinite(error) ? error : 0;
-    const { kp, ki, kd } = this.gains;
-    const sum = Math.abs(e) <= this.integralBand ? this.errorSum + e : this.errorSum;
-    const unclamped = kp * e + ki * sum + kd * (e - this.previousError);
-    let u = unclamped;
-    if (u > this.maxOutput) u = this.maxOutput;
-    else if (u < this.minOutput) u = this.minOutput;
-    // Anti-windup: keep the sum only if the output is not pushed further into its limit by it.
-    const winding = (unclamped > this.maxOutput && e > 0) || (unclamped < this.minOutput && e < 0);
-    if (!winding) this.errorSum = Math.abs(sum) > 1e-30 ? sum : 0;
-    this.previousError = Math.abs(e) > 1e-30 ? e : 0; // never subnormal (slow arithmetic)
-    return u;
+    return pidUpdate(this.s, 0, error);
   }
 
   reset(): void {
-    this.errorSum = 0;
-    this.previousError = 0;
+    resetPid(this.s, 0);
   }
 }

@@ -27,6 +27,34 @@ export function desiredVelocity(
   airframe: Airframe,
   out: Float64Array,
 ): void {
+  desiredVelocityInto(
+    gains.horizontalPerS,
+    gains.verticalPerS,
+    airframe.maxHorizontalSpeedMps,
+    airframe.maxVerticalSpeedMps,
+    sp,
+    positionWorldM,
+    headingRad,
+    out,
+    0,
+  );
+}
+
+/**
+ * `desiredVelocity` with the gains (1/s) and the airframe's speed limits (m/s) as numbers, writing
+ * `out[o … o + 2]`.
+ */
+export function desiredVelocityInto(
+  horizontalPerS: number,
+  verticalPerS: number,
+  maxHorizontalSpeedMps: number,
+  maxVerticalSpeedMps: number,
+  sp: ControllerSetpoint,
+  positionWorldM: ArrayLike<number>,
+  headingRad: number,
+  out: Float64Array,
+  o: number,
+): void {
   const x = positionWorldM[0] ?? 0;
   const y = positionWorldM[1] ?? 0;
   const z = positionWorldM[2] ?? 0;
@@ -36,31 +64,31 @@ export function desiredVelocity(
   let vdz: number;
   if (sp.mode === 'position') {
     const ff = sp.velocityFeedForwardWorldMps;
-    vdx = gains.horizontalPerS * ((target[0] ?? 0) - x) + (ff[0] ?? 0);
-    vdy = gains.horizontalPerS * ((target[1] ?? 0) - y) + (ff[1] ?? 0);
+    vdx = horizontalPerS * ((target[0] ?? 0) - x) + (ff[0] ?? 0);
+    vdy = horizontalPerS * ((target[1] ?? 0) - y) + (ff[1] ?? 0);
     vdz =
-      sp.descentRateMps > 0 ? -sp.descentRateMps : gains.verticalPerS * ((target[2] ?? 0) - z) + (ff[2] ?? 0); // paper eq. 24
+      sp.descentRateMps > 0 ? -sp.descentRateMps : verticalPerS * ((target[2] ?? 0) - z) + (ff[2] ?? 0); // paper eq. 24
   } else {
     const stick = sp.stickVelocityHeadingMps;
     const forward = stick[0] ?? 0;
     const left = stick[1] ?? 0;
     const up = stick[2] ?? 0;
     if (forward === 0 && left === 0) {
-      vdx = gains.horizontalPerS * ((target[0] ?? 0) - x);
-      vdy = gains.horizontalPerS * ((target[1] ?? 0) - y);
+      vdx = horizontalPerS * ((target[0] ?? 0) - x);
+      vdy = horizontalPerS * ((target[1] ?? 0) - y);
     } else {
       vdx = Math.cos(headingRad) * forward - Math.sin(headingRad) * left;
       vdy = Math.sin(headingRad) * forward + Math.cos(headingRad) * left;
     }
-    vdz = up !== 0 ? up : gains.verticalPerS * ((target[2] ?? 0) - z);
+    vdz = up !== 0 ? up : verticalPerS * ((target[2] ?? 0) - z);
   }
-  const limit = Math.min(sp.speedLimitMps, airframe.maxHorizontalSpeedMps);
+  const limit = Math.min(sp.speedLimitMps, maxHorizontalSpeedMps);
   const speed = Math.hypot(vdx, vdy);
   if (speed > limit) {
     vdx *= limit / speed;
     vdy *= limit / speed;
   }
-  out[0] = vdx;
-  out[1] = vdy;
-  out[2] = clamp(vdz, -airframe.maxVerticalSpeedMps, airframe.maxVerticalSpeedMps);
+  out[o] = vdx;
+  out[o + 1] = vdy;
+  out[o + 2] = clamp(vdz, -maxVerticalSpeedMps, maxVerticalSpeedMps);
 }

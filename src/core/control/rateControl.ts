@@ -6,7 +6,7 @@
  */
 import { clamp, DEG_PER_RAD } from '../math/angles.ts';
 import { CASCADE_LIMITS } from './gains.ts';
-import { PositionalPid, type PidGains } from './pid.ts';
+import { initPid, PID_SIZE, pidUpdate, resetPid, type PidGains } from './pid.ts';
 import type { DesiredRatesDegPerS } from './attitudeControl.ts';
 
 /** Rotor-speed offsets per axis, rad/s (roll right side down +, pitch nose down +, yaw counter-clockwise +). */
@@ -23,24 +23,82 @@ export interface AxisScales {
   readonly yaw: number;
 }
 
+/** Slots of the rate loop in a block (`rateLoop`): three PIDs (roll, pitch, yaw). */
+export const RATE_LOOP_SIZE = 3 * PID_SIZE;
+/** Where `rateLoop` writes its offsets in `out`: roll, pitch, yaw, rad/s. */
+export const OFFSET_ROLL = 0;
+export const OFFSET_PITCH = 1;
+export const OFFSET_YAW = 2;
+
+/** The bound of each offset, rad/s (±25 % of ω_max, §3.3.7). */
+export function rateLimitRadPerS(maxRotorSpeedRadPerS: number): number {
+  return CASCADE_LIMITS.maxTorqueFraction * maxRotorSpeedRadPerS;
+}
+
+/** Writes the rate loop's PIDs into `s` at `o` (layout: `RATE_LOOP_SIZE`). */
+export function initRateLoop(
+  s: Float64Array,
+  o: number,
+  tilt: PidGains,
+  yaw: PidGains,
+  maxRotorSpeedRadPerS: number,
+): void {
+  const l = rateLimitRadPerS(maxRotorSpeedRadPerS);
+  initPid(s, o, tilt, -l, l);
+  initPid(s, o + PID_SIZE, tilt, -l, l);
+  initPid(s, o + 2 * PID_SIZE, yaw, -l, l);
+}
+
+/** Clears the rate loop's sums in `s` at `o`. */
+export function resetRateLoop(s: Float64Array, o: number): void {
+  resetPid(s, o);
+  resetPid(s, o + PID_SIZE);
+  resetPid(s, o + 2 * PID_SIZE);
+}
+
+/**
+ * One control period of the rate loop stored in `s` at `o`, from the desired rates (deg/s) and the
+ * measured body rates (rad/s), scaled per axis (`AxisScales`), bounded to ±`limitRadPerS`; writes the offsets (rad/s) at
+ * `out[r + OFFSET_ROLL]`, `[r + OFFSET_PITCH]`, `[r + OFFSET_YAW]`.
+ */
+export function rateLoop(
+  s: Float64Array,
+  o: number,
+  limitRadPerS: number,
+  rollDegPerS: number,
+  pitchDegPerS: number,
+  yawDegPerS: number,
+  bodyRatesRadPerS: ArrayLike<number>,
+  rollScale: number,
+  pitchScale: number,
+  yawScale: number,
+  out: Float64Array,
+  r: number,
+): void {
+  const l = limitRadPerS;
+  const roll = pidUpdate(s, o, rollDegPerS - (bodyRatesRadPerS[0] ?? 0) * DEG_PER_RAD) * rollScale;
+  const pitch =
+    pidUpdate(s, o + PID_SIZE, pitchDegPerS - (bodyRatesRadPerS[1] ?? 0) * DEG_PER_RAD) * pitchScale;
+  const yaw =
+    pidUpdate(s, o + 2 * PID_SIZE, yawDegPerS - (bodyRatesRadPerS[2] ?? 0) * DEG_PER_RAD) * yawScale;
+  out[r + OFFSET_ROLL] = clamp(roll, -l, l);
+  out[r + OFFSET_PITCH] = clamp(pitch, -l, l);
+  out[r + OFFSET_YAW] = clamp(yaw, -l, l);
+}
+
+/** The rate loop with a block of its own (`rateLoop`). */
 export class RateControl {
-  private readonly roll: PositionalPid;
-  private readonly pitch: PositionalPid;
-  private readonly yaw: PositionalPid;
+  private readonly s = new Float64Array(RATE_LOOP_SIZE);
+  private readonly result = new Float64Array(3);
   private readonly limitRadPerS: number;
 
   constructor(tilt: PidGains, yaw: PidGains, maxRotorSpeedRadPerS: number) {
-    this.limitRadPerS = CASCADE_LIMITS.maxTorqueFraction * maxRotorSpeedRadPerS;
-    const l = this.limitRadPerS;
-    this.roll = new PositionalPid(tilt, -l, l);
-    this.pitch = new PositionalPid(tilt, -l, l);
-    this.yaw = new PositionalPid(yaw, -l, l);
+    this.limitRadPerS = rateLimitRadPerS(maxRotorSpeedRadPerS);
+    initRateLoop(this.s, 0, tilt, yaw, maxRotorSpeedRadPerS);
   }
 
   reset(): void {
-    this.roll.reset();
-    this.pitch.reset();
-    this.yaw.reset();
+    resetRateLoop(this.s, 0);
   }
 
   /** One control period from the desired rates (deg/s) and the measured body rates (rad/s). */
@@ -50,15 +108,24 @@ export class RateControl {
     scales: AxisScales,
     out: RotorOffsetsRadPerS,
   ): RotorOffsetsRadPerS {
-    const l = this.limitRadPerS;
-    const roll =
-      this.roll.update(desired.rollDegPerS - (bodyRatesRadPerS[0] ?? 0) * DEG_PER_RAD) * scales.roll;
-    const pitch =
-      this.pitch.update(desired.pitchDegPerS - (bodyRatesRadPerS[1] ?? 0) * DEG_PER_RAD) * scales.pitch;
-    const yaw = this.yaw.update(desired.yawDegPerS - (bodyRatesRadPerS[2] ?? 0) * DEG_PER_RAD) * scales.yaw;
-    out.rollRadPerS = clamp(roll, -l, l);
-    out.pitchRadPerS = clamp(pitch, -l, l);
-    out.yawRadPerS = clamp(yaw, -l, l);
+    const r = this.result;
+    rateLoop(
+      this.s,
+      0,
+      this.limitRadPerS,
+      desired.rollDegPerS,
+      desired.pitchDegPerS,
+      desired.yawDegPerS,
+      bodyRatesRadPerS,
+      scales.roll,
+      scales.pitch,
+      scales.yaw,
+      r,
+      0,
+    );
+    out.rollRadPerS = r[OFFSET_ROLL] ?? 0;
+    out.pitchRadPerS = r[OFFSET_PITCH] ?? 0;
+    out.yawRadPerS = r[OFFSET_YAW] ?? 0;
     return out;
   }
 }

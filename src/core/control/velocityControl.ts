@@ -8,7 +8,7 @@
  */
 import { clamp, DEG_PER_RAD } from '../math/angles.ts';
 import { CASCADE_LIMITS } from './gains.ts';
-import { PositionalPid, type PidGains } from './pid.ts';
+import { initPid, PID_MAX, PID_MIN, PID_SIZE, pidUpdate, resetPid, type PidGains } from './pid.ts';
 
 /** What the velocity loop asks of the attitude loop and the mixer. */
 export interface TiltAndLift {
@@ -19,29 +19,93 @@ export interface TiltAndLift {
   liftRadPerS: number;
 }
 
+/** Slots of the velocity loop in a block (velocityLoop): three PIDs (east, north, up). */
+export const VELOCITY_LOOP_SIZE = 3 * PID_SIZE;
+/** Where `velocityLoop` writes its output in `out`: pitch and roll, deg, then the lift, rad/s. */
+export const TILT_PITCH = 0;
+export const TILT_ROLL = 1;
+export const TILT_LIFT = 2;
+
+/** Writes the velocity loop's PIDs into `s` at `o` (layout: `VELOCITY_LOOP_SIZE`). */
+export function initVelocityLoop(
+  s: Float64Array,
+  o: number,
+  horizontal: PidGains,
+  vertical: PidGains,
+  horizontalIntegralBandMps = Infinity,
+): void {
+  initPid(s, o, horizontal, -Infinity, Infinity, horizontalIntegralBandMps);
+  initPid(s, o + PID_SIZE, horizontal, -Infinity, Infinity, horizontalIntegralBandMps);
+  // The lift PID works around the hover feed-forward; its limits follow it (set every update).
+  initPid(s, o + 2 * PID_SIZE, vertical, -Infinity, Infinity, CASCADE_LIMITS.verticalIntegralBandMps);
+}
+
+/** Clears the velocity loop's sums in `s` at `o`. */
+export function resetVelocityLoop(s: Float64Array, o: number): void {
+  resetPid(s, o);
+  resetPid(s, o + PID_SIZE);
+  resetPid(s, o + 2 * PID_SIZE);
+}
+
+/**
+ * One control period of the velocity loop stored in `s` at `o`. Velocities world ENU, m/s, the
+ * desired at `desired[d … d + 2]`; `accelerationFeedForward` world ENU, m/s² (zero in sticks mode);
+ * `yawRad` the measured heading; `hoverRadPerS` the hover rotor speed in this air; `liftScale` maps
+ * Table 4's lift gains onto this airframe (cascade.ts `loopScales`). Writes pitch and roll (deg) and
+ * the lift (rad/s) at `out[t + TILT_PITCH]`, `[t + TILT_ROLL]`, `[t + TILT_LIFT]`.
+ */
+export function velocityLoop(
+  s: Float64Array,
+  o: number,
+  desired: ArrayLike<number>,
+  d: number,
+  velocityWorldMps: ArrayLike<number>,
+  accelerationFeedForwardX: number,
+  accelerationFeedForwardY: number,
+  yawRad: number,
+  gravityMps2: number,
+  hoverRadPerS: number,
+  maxRotorSpeedRadPerS: number,
+  liftScale: number,
+  out: Float64Array,
+  t: number,
+): void {
+  const accelEast =
+    pidUpdate(s, o, (desired[d] ?? 0) - (velocityWorldMps[0] ?? 0)) + accelerationFeedForwardX;
+  const accelNorth =
+    pidUpdate(s, o + PID_SIZE, (desired[d + 1] ?? 0) - (velocityWorldMps[1] ?? 0)) +
+    accelerationFeedForwardY;
+  const cy = Math.cos(yawRad);
+  const sy = Math.sin(yawRad);
+  const accelForward = cy * accelEast + sy * accelNorth;
+  const accelLeft = -sy * accelEast + cy * accelNorth;
+  const maxTilt = CASCADE_LIMITS.maxTiltDeg;
+  out[t + TILT_PITCH] = clamp((accelForward / gravityMps2) * DEG_PER_RAD, -maxTilt, maxTilt);
+  out[t + TILT_ROLL] = clamp((-accelLeft / gravityMps2) * DEG_PER_RAD, -maxTilt, maxTilt);
+  // The lift limits bound the PID itself, so its sum cannot wind up on long climbs.
+  const minLift = CASCADE_LIMITS.minLiftFraction * maxRotorSpeedRadPerS;
+  const maxLift = CASCADE_LIMITS.maxLiftFraction * maxRotorSpeedRadPerS;
+  const up = o + 2 * PID_SIZE;
+  s[up + PID_MIN] = (minLift - hoverRadPerS) / liftScale;
+  s[up + PID_MAX] = (maxLift - hoverRadPerS) / liftScale;
+  const climb = pidUpdate(s, up, (desired[d + 2] ?? 0) - (velocityWorldMps[2] ?? 0));
+  out[t + TILT_LIFT] = clamp(hoverRadPerS + climb * liftScale, minLift, maxLift);
+}
+
+/** The velocity loop with a block of its own (`velocityLoop`). */
 export class VelocityControl {
-  private readonly east: PositionalPid;
-  private readonly north: PositionalPid;
-  private readonly up: PositionalPid;
+  private readonly s = new Float64Array(VELOCITY_LOOP_SIZE);
+  private readonly result = new Float64Array(3);
 
   constructor(horizontal: PidGains, vertical: PidGains, horizontalIntegralBandMps = Infinity) {
-    this.east = new PositionalPid(horizontal, -Infinity, Infinity, horizontalIntegralBandMps);
-    this.north = new PositionalPid(horizontal, -Infinity, Infinity, horizontalIntegralBandMps);
-    // The lift PID works around the hover feed-forward; its limits follow it (set every update).
-    this.up = new PositionalPid(vertical, -Infinity, Infinity, CASCADE_LIMITS.verticalIntegralBandMps);
+    initVelocityLoop(this.s, 0, horizontal, vertical, horizontalIntegralBandMps);
   }
 
   reset(): void {
-    this.east.reset();
-    this.north.reset();
-    this.up.reset();
+    resetVelocityLoop(this.s, 0);
   }
 
-  /**
-   * One control period. Velocities world ENU, m/s; `accelerationFeedForward` world ENU, m/s² (zero in
-   * sticks mode); `yawRad` the measured heading; `hoverRadPerS` the hover rotor speed in this air;
-   * `liftScale` maps Table 4's lift gains onto this airframe (cascade.ts `loopScales`).
-   */
+  /** One control period (arguments as `velocityLoop`'s); writes and returns `out`. */
   update(
     desiredWorldMps: ArrayLike<number>,
     velocityWorldMps: ArrayLike<number>,
@@ -54,23 +118,26 @@ export class VelocityControl {
     liftScale: number,
     out: TiltAndLift,
   ): TiltAndLift {
-    const accelEast =
-      this.east.update((desiredWorldMps[0] ?? 0) - (velocityWorldMps[0] ?? 0)) + accelerationFeedForwardX;
-    const accelNorth =
-      this.north.update((desiredWorldMps[1] ?? 0) - (velocityWorldMps[1] ?? 0)) + accelerationFeedForwardY;
-    const cy = Math.cos(yawRad);
-    const sy = Math.sin(yawRad);
-    const accelForward = cy * accelEast + sy * accelNorth;
-    const accelLeft = -sy * accelEast + cy * accelNorth;
-    const maxTilt = CASCADE_LIMITS.maxTiltDeg;
-    out.pitchDeg = clamp((accelForward / gravityMps2) * DEG_PER_RAD, -maxTilt, maxTilt);
-    out.rollDeg = clamp((-accelLeft / gravityMps2) * DEG_PER_RAD, -maxTilt, maxTilt);
-    // The lift limits bound the PID itself, so its sum cannot wind up on long climbs.
-    const minLift = CASCADE_LIMITS.minLiftFraction * maxRotorSpeedRadPerS;
-    const maxLift = CASCADE_LIMITS.maxLiftFraction * maxRotorSpeedRadPerS;
-    this.up.setLimits((minLift - hoverRadPerS) / liftScale, (maxLift - hoverRadPerS) / liftScale);
-    const climb = this.up.update((desiredWorldMps[2] ?? 0) - (velocityWorldMps[2] ?? 0));
-    out.liftRadPerS = clamp(hoverRadPerS + climb * liftScale, minLift, maxLift);
+    const r = this.result;
+    velocityLoop(
+      this.s,
+      0,
+      desiredWorldMps,
+      0,
+      velocityWorldMps,
+      accelerationFeedForwardX,
+      accelerationFeedForwardY,
+      yawRad,
+      gravityMps2,
+      hoverRadPerS,
+      maxRotorSpeedRadPerS,
+      liftScale,
+      r,
+      0,
+    );
+    out.pitchDeg = r[TILT_PITCH] ?? 0;
+    out.rollDeg = r[TILT_ROLL] ?? 0;
+    out.liftRadPerS = r[TILT_LIFT] ?? 0;
     return out;
   }
 }

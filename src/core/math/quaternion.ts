@@ -32,6 +32,35 @@ export function eulerFromQuaternion(q: ArrayLike<number>, offset: number, out: E
   return out;
 }
 
+/** Where `eulerFromQuaternionInto` writes roll, pitch and yaw, rad. */
+export const EULER_ROLL = 0;
+export const EULER_PITCH = 1;
+export const EULER_YAW = 2;
+
+/**
+ * `eulerFromQuaternion` (the same expressions, the same bits) writing roll, pitch and yaw (rad) at
+ * `out[o + EULER_ROLL]`, `[o + EULER_PITCH]`, `[o + EULER_YAW]`.
+ */
+export function eulerFromQuaternionInto(q: ArrayLike<number>, offset: number, out: Float64Array, o: number): void {
+  const w = q[offset] ?? 1;
+  const x = q[offset + 1] ?? 0;
+  const y = q[offset + 2] ?? 0;
+  const z = q[offset + 3] ?? 0;
+  const sinPitch = 2 * (w * y - x * z);
+  out[o + EULER_ROLL] = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+  out[o + EULER_PITCH] = Math.asin(sinPitch > 1 ? 1 : sinPitch < -1 ? -1 : sinPitch);
+  out[o + EULER_YAW] = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+}
+
+/** The yaw of `eulerFromQuaternion` alone (the same expression, the same bits), rad. */
+export function yawFromQuaternion(q: ArrayLike<number>, offset: number): number {
+  const w = q[offset] ?? 1;
+  const x = q[offset + 1] ?? 0;
+  const y = q[offset + 2] ?? 0;
+  const z = q[offset + 3] ?? 0;
+  return Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+}
+
 const _glQuat = new Float64Array(4);
 
 /**

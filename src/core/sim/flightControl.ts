@@ -16,7 +16,7 @@ import {
   type ControllerState,
 } from '../control/controller.ts';
 import { wrapPi } from '../math/angles.ts';
-import { eulerFromQuaternion, type EulerZyx } from '../math/quaternion.ts';
+import { yawFromQuaternion } from '../math/quaternion.ts';
 import { REFERENCE_DENSITY_KG_PER_M3 } from '../vehicle/airframe.ts';
 import type { VehicleModel } from '../vehicle/model.ts';
 import { PX, QW, ROTOR0, VX, WX } from '../vehicle/state.ts';
@@ -33,7 +33,6 @@ export class FlightControl {
   /** Why the controller failed, until the simulation takes it (`takeFault`). */
   private fault: string | undefined;
   private lastHeadingRad = 0;
-  private readonly euler: EulerZyx = { roll: 0, pitch: 0, yaw: 0 };
   private readonly stateView: Mutable<ControllerState> & { headingUnwrappedRad: number };
   private readonly setpointView: Mutable<ControllerSetpoint> & {
     positionWorldM: Float64Array;
@@ -89,16 +88,22 @@ export class FlightControl {
 
   /** Re-reads the heading (its unwrapped count starts again at the wrapped value). */
   syncHeading(): void {
-    eulerFromQuaternion(this.stateView.attitudeWxyz, 0, this.euler);
-    this.lastHeadingRad = this.euler.yaw;
-    this.headingUnwrappedRad = this.euler.yaw;
+    const yaw = yawFromQuaternion(this.stateView.attitudeWxyz, 0);
+    this.lastHeadingRad = yaw;
+    this.headingUnwrappedRad = yaw;
   }
 
   /** Starts the controller afresh (the drone entered `flying`). */
   reset(setpoint: CommandSetpoint): void {
     this.syncHeading();
     this.fill(setpoint, 0, 1);
-    this.guard(() => this.controller.reset(this.input));
+    try {
+      this.controller.reset(this.input);
+    } catch (e) {
+      this.failWith(this.threw(e));
+      return;
+    }
+    this.checkOutput();
   }
 
   /** Records a fault found outside a control period (a controller that could not be built). */
@@ -115,12 +120,20 @@ export class FlightControl {
 
   /** One control period: writes the rotor speed commands, rad/s. */
   update(setpoint: CommandSetpoint, timeS: number, densityRatio: number, rotorCommand: Float64Array): void {
-    eulerFromQuaternion(this.stateView.attitudeWxyz, 0, this.euler);
-    this.headingUnwrappedRad += wrapPi(this.euler.yaw - this.lastHeadingRad);
-    this.lastHeadingRad = this.euler.yaw;
+    const yaw = yawFromQuaternion(this.stateView.attitudeWxyz, 0);
+    this.headingUnwrappedRad += wrapPi(yaw - this.lastHeadingRad);
+    this.lastHeadingRad = yaw;
     this.fill(setpoint, timeS, densityRatio);
     const out = this.output;
-    if (!this.guard(() => this.controller.update(this.input, out))) {
+    // The controller's call guarded without a closure (none allocated per period).
+    let ok = true;
+    try {
+      this.controller.update(this.input, out);
+    } catch (e) {
+      this.failWith(this.threw(e));
+      ok = false;
+    }
+    if (!ok || !this.checkOutput()) {
       if (this.fellBack) this.update(setpoint, timeS, densityRatio, rotorCommand);
       else rotorCommand.fill(0);
       return;
@@ -174,23 +187,23 @@ export class FlightControl {
     this.input.airDensityKgPerM3 = densityRatio * REFERENCE_DENSITY_KG_PER_M3;
   }
 
-  /** Runs `call`; a throw (or a non-finite output) swaps in the fallback. True when it went well. */
-  private guard(call: () => void): boolean {
-    try {
-      call();
-    } catch (e) {
-      this.failWith(`controller '${this.kind}' threw: ${e instanceof Error ? e.message : String(e)}`);
-      return false;
-    }
+  /** The fault of a controller that threw `e`. */
+  private threw(e: unknown): string {
+    return `controller '${this.kind}' threw: ${e instanceof Error ? e.message : String(e)}`;
+  }
+
+  /** Whether the output's values of its kind are finite; if not, swaps in the fallback. */
+  private checkOutput(): boolean {
     const out = this.output;
+    const kind = out.kind;
     const values =
-      out.kind === 'rotorSpeeds'
+      kind === 'rotorSpeeds'
         ? out.rotorSpeedsRadPerS
-        : out.kind === 'thrustTorques'
+        : kind === 'thrustTorques'
           ? out.torqueBodyNm
           : out.bodyRatesRadPerS;
-    let finite = out.kind === 'rotorSpeeds' || Number.isFinite(out.collectiveThrustN);
-    for (const x of values) finite &&= Number.isFinite(x);
+    let finite = kind === 'rotorSpeeds' || Number.isFinite(out.collectiveThrustN);
+    for (let i = 0; i < values.length; i++) finite &&= Number.isFinite(values[i]);
     if (!finite) {
       this.failWith(`controller '${this.kind}' returned a value that is not a number`);
       return false;
