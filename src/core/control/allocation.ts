@@ -43,12 +43,18 @@ function invert4(m: readonly number[]): Float64Array {
   return Float64Array.from(inv);
 }
 
+/** Where `ThrustAllocation.allocateArgs` reads the collective thrust (N) and the air density (kg/m³). */
+export const ALLOCATE_THRUST = 0;
+export const ALLOCATE_DENSITY = 1;
+
 /** Allocation of one airframe: wrench (T, τx, τy, τz) → rotor speeds. */
 export class ThrustAllocation {
   /** Row-major inverse of the wrench map: rotor thrusts (N) per unit of (T N, τx, τy, τz N·m). */
   private readonly inverse: Float64Array;
   private readonly thrust = new Float64Array(4);
   private readonly yawThrust = new Float64Array(4);
+  /** `allocateArgs`'s numbers: the collective thrust, N, and the air density, kg/m³. */
+  readonly args = new Float64Array(2);
 
   constructor(private readonly model: VehicleModel) {
     const ratio = model.torqueCoefficient / model.thrustCoefficient;
@@ -71,6 +77,19 @@ export class ThrustAllocation {
     densityKgPerM3: number,
     out: Float64Array,
   ): void {
+    this.args[ALLOCATE_THRUST] = thrustN;
+    this.args[ALLOCATE_DENSITY] = densityKgPerM3;
+    this.allocateArgs(torqueBodyNm, out);
+  }
+
+  /**
+   * `allocate` with the thrust and the density at `args[ALLOCATE_THRUST]` and
+   * `args[ALLOCATE_DENSITY]` (set them first): no number passed as an argument, which V8 boxes
+   * (allocates) when it does not inline the call.
+   */
+  allocateArgs(torqueBodyNm: ArrayLike<number>, out: Float64Array): void {
+    const thrustN = this.args[ALLOCATE_THRUST] ?? 0;
+    const densityKgPerM3 = this.args[ALLOCATE_DENSITY] ?? 0;
     const inv = this.inverse;
     const f = this.thrust;
     const yaw = this.yawThrust;

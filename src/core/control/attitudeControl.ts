@@ -36,54 +36,55 @@ export function desiredRates(
   out: DesiredRatesDegPerS,
 ): DesiredRatesDegPerS {
   const r = scratch;
-  desiredRatesInto(
-    gains.tiltPerS,
-    gains.yawPerS,
-    rollDesiredDeg,
-    pitchDesiredDeg,
-    rollRad,
-    pitchRad,
-    yawTargetRad,
-    headingUnwrappedRad,
-    commandedYawRateRadPerS ?? 0,
-    r,
-    0,
-  );
-  out.rollDegPerS = r[RATE_ROLL] ?? 0;
-  out.pitchDegPerS = r[RATE_PITCH] ?? 0;
-  out.yawDegPerS = r[RATE_YAW] ?? 0;
+  r[DR_KP_TILT] = gains.tiltPerS;
+  r[DR_KP_YAW] = gains.yawPerS;
+  r[DR_ROLL_DESIRED] = rollDesiredDeg;
+  r[DR_PITCH_DESIRED] = pitchDesiredDeg;
+  r[DR_ROLL] = rollRad;
+  r[DR_PITCH] = pitchRad;
+  r[DR_YAW_TARGET] = yawTargetRad;
+  r[DR_HEADING] = headingUnwrappedRad;
+  r[DR_YAW_RATE] = commandedYawRateRadPerS ?? 0;
+  desiredRatesFrom(r, 0, r, DR_ARGS);
+  out.rollDegPerS = r[DR_ARGS + RATE_ROLL] ?? 0;
+  out.pitchDegPerS = r[DR_ARGS + RATE_PITCH] ?? 0;
+  out.yawDegPerS = r[DR_ARGS + RATE_YAW] ?? 0;
   return out;
 }
 
-const scratch = new Float64Array(3);
-/** Where `desiredRatesInto` writes: roll, pitch and yaw rates, deg/s. */
+/**
+ * Where `desiredRatesFrom` reads its numbers in `args`: the gains ((deg/s)/deg), the desired roll
+ * and pitch (deg), the measured roll and pitch (rad), the yaw target and the measured heading (both
+ * unwrapped, rad) and the commanded yaw rate (rad/s; 0: hold the target).
+ */
+export const DR_KP_TILT = 0;
+export const DR_KP_YAW = 1;
+export const DR_ROLL_DESIRED = 2;
+export const DR_PITCH_DESIRED = 3;
+export const DR_ROLL = 4;
+export const DR_PITCH = 5;
+export const DR_YAW_TARGET = 6;
+export const DR_HEADING = 7;
+export const DR_YAW_RATE = 8;
+export const DR_ARGS = 9;
+/** Where `desiredRatesFrom` writes: roll, pitch and yaw rates, deg/s. */
 export const RATE_ROLL = 0;
 export const RATE_PITCH = 1;
 export const RATE_YAW = 2;
+const scratch = new Float64Array(DR_ARGS + 3);
 
-/**
- * `desiredRates` with the gains ((deg/s)/deg) as numbers and the commanded yaw rate 0 when none,
- * writing `out[o + RATE_ROLL]`, `[o + RATE_PITCH]`, `[o + RATE_YAW]` (deg/s).
- */
-export function desiredRatesInto(
-  tiltPerS: number,
-  yawPerS: number,
-  rollDesiredDeg: number,
-  pitchDesiredDeg: number,
-  rollRad: number,
-  pitchRad: number,
-  yawTargetRad: number,
-  headingUnwrappedRad: number,
-  commandedYawRateRadPerS: number,
-  out: Float64Array,
-  o: number,
-): void {
-  out[o + RATE_ROLL] = tiltPerS * (rollDesiredDeg - rollRad * DEG_PER_RAD);
-  out[o + RATE_PITCH] = tiltPerS * (pitchDesiredDeg - pitchRad * DEG_PER_RAD);
+/** `desiredRates` with its numbers at `args[a + DR_…]`, writing `out[o + RATE_…]` (deg/s). */
+export function desiredRatesFrom(args: Float64Array, a: number, out: Float64Array, o: number): void {
+  const tiltPerS = args[a + DR_KP_TILT] ?? 0;
+  out[o + RATE_ROLL] = tiltPerS * ((args[a + DR_ROLL_DESIRED] ?? 0) - (args[a + DR_ROLL] ?? 0) * DEG_PER_RAD);
+  out[o + RATE_PITCH] =
+    tiltPerS * ((args[a + DR_PITCH_DESIRED] ?? 0) - (args[a + DR_PITCH] ?? 0) * DEG_PER_RAD);
+  const commandedYawRateRadPerS = args[a + DR_YAW_RATE] ?? 0;
   if (commandedYawRateRadPerS === 0) {
     const maxYaw = CASCADE_LIMITS.maxYawErrorDeg;
-    const yawErrorDeg = clamp((yawTargetRad - headingUnwrappedRad) * DEG_PER_RAD, -maxYaw, maxYaw);
-    out[o + RATE_YAW] = yawPerS * yawErrorDeg;
+    const yawError = (args[a + DR_YAW_TARGET] ?? 0) - (args[a + DR_HEADING] ?? 0);
+    const yawErrorDeg = clamp(yawError * DEG_PER_RAD, -maxYaw, maxYaw);
+    out[o + RATE_YAW] = (args[a + DR_KP_YAW] ?? 0) * yawErrorDeg;
   } else {
     out[o + RATE_YAW] = commandedYawRateRadPerS * DEG_PER_RAD;
   }

@@ -15,20 +15,43 @@
 import { EULER_PITCH, EULER_ROLL, EULER_YAW, eulerFromQuaternionInto } from '../math/quaternion.ts';
 import { APC_450_AIRFRAME, REFERENCE_DENSITY_KG_PER_M3, type FrameLayout } from '../vehicle/airframe.ts';
 import { buildVehicleModel, hoverRotorSpeedRadPerS, type VehicleModel } from '../vehicle/model.ts';
-import { desiredRatesInto, RATE_PITCH, RATE_ROLL, RATE_YAW } from './attitudeControl.ts';
+import {
+  DR_ARGS,
+  DR_HEADING,
+  DR_KP_TILT,
+  DR_KP_YAW,
+  DR_PITCH,
+  DR_PITCH_DESIRED,
+  DR_ROLL,
+  DR_ROLL_DESIRED,
+  DR_YAW_RATE,
+  DR_YAW_TARGET,
+  desiredRatesFrom,
+} from './attitudeControl.ts';
 import type { Controller, ControllerInput, ControllerOutput } from './controller.ts';
 import { TABLE_4_GAINS, type CascadeGains } from './gains.ts';
-import { mixRotorSpeeds } from './mixer.ts';
-import { desiredVelocityInto } from './positionControl.ts';
+import { MIX_ARGS, MIX_LIFT, MIX_MAX_ROTOR_SPEED, MIX_ROLL, mixRotorSpeedsFrom } from './mixer.ts';
+import {
+  DV_ARGS,
+  DV_HEADING,
+  DV_KP_HORIZONTAL,
+  DV_KP_VERTICAL,
+  DV_MAX_HORIZONTAL,
+  DV_MAX_VERTICAL,
+  desiredVelocityFrom,
+} from './positionControl.ts';
 import {
   initRateLoop,
-  OFFSET_PITCH,
-  OFFSET_ROLL,
-  OFFSET_YAW,
   RATE_LOOP_SIZE,
   rateLimitRadPerS,
   rateLoop,
   resetRateLoop,
+  RL_ARGS,
+  RL_LIMIT,
+  RL_PITCH_SCALE,
+  RL_ROLL,
+  RL_ROLL_SCALE,
+  RL_YAW_SCALE,
 } from './rateControl.ts';
 import {
   initVelocityLoop,
@@ -37,6 +60,14 @@ import {
   TILT_PITCH,
   TILT_ROLL,
   VELOCITY_LOOP_SIZE,
+  VL_ARGS,
+  VL_FEED_FORWARD_X,
+  VL_FEED_FORWARD_Y,
+  VL_GRAVITY,
+  VL_HOVER,
+  VL_LIFT_SCALE,
+  VL_MAX_ROTOR_SPEED,
+  VL_YAW,
   velocityLoop,
 } from './velocityControl.ts';
 
@@ -86,37 +117,28 @@ export function loopScales(model: VehicleModel, controlPeriodS = REFERENCE_PERIO
   return { lift: ratio(0), roll: ratio(1), pitch: ratio(2), yaw: ratio(3) };
 }
 
-// The cascade's block (one Float64Array per controller: the loops' PIDs, the constants it reads every
-// period and its scratch, so a control period reads one object instead of one per loop and gain).
+// The cascade's block (one Float64Array per controller): the loops' PIDs, then each loop's arguments
+// (`…_ARGS` layouts of the loop files) holding the constants it reads every period, the outputs of
+// one loop written where the next one reads them. A control period reads one object instead of one
+// per loop and gain, and passes no number as an argument (V8 boxes those in calls it does not inline).
 const VELOCITY = 0;
 const RATES = VELOCITY + VELOCITY_LOOP_SIZE;
-const KP_HORIZONTAL = RATES + RATE_LOOP_SIZE;
-const KP_VERTICAL = KP_HORIZONTAL + 1;
-const KP_TILT = KP_HORIZONTAL + 2;
-const KP_YAW = KP_HORIZONTAL + 3;
+const POSITION_ARGS = RATES + RATE_LOOP_SIZE;
+const DESIRED_VELOCITY = POSITION_ARGS + DV_ARGS;
+const VELOCITY_ARGS = DESIRED_VELOCITY + 3;
+const TILT = VELOCITY_ARGS + VL_ARGS;
+const ATTITUDE_ARGS = TILT + 3;
+const RATE_ARGS = ATTITUDE_ARGS + DR_ARGS;
+const MIX_ARGS_AT = RATE_ARGS + RL_ARGS;
+const EULER = MIX_ARGS_AT + MIX_ARGS;
 /** The angle loop's lag 1/K_P, s (`leadCompensated`). */
-const LAG_S = KP_HORIZONTAL + 4;
-const SCALE_LIFT = KP_HORIZONTAL + 5;
-const SCALE_ROLL = KP_HORIZONTAL + 6;
-const SCALE_PITCH = KP_HORIZONTAL + 7;
-const SCALE_YAW = KP_HORIZONTAL + 8;
-const GRAVITY = KP_HORIZONTAL + 9;
-const MAX_ROTOR_SPEED = KP_HORIZONTAL + 10;
-const MAX_HORIZONTAL_SPEED = KP_HORIZONTAL + 11;
-const MAX_VERTICAL_SPEED = KP_HORIZONTAL + 12;
-const RATE_LIMIT = KP_HORIZONTAL + 13;
+const LAG_S = EULER + 3;
 /** The air density the hover speed below is for, kg/m³ (NaN: none yet). */
-const HOVER_DENSITY = KP_HORIZONTAL + 14;
-const HOVER = KP_HORIZONTAL + 15;
+const HOVER_DENSITY = LAG_S + 1;
+const HOVER = LAG_S + 2;
 /** The acceleration feed-forward of the last period, east and north, m/s² (for its rate of change). */
-const LAST_FEED_FORWARD = KP_HORIZONTAL + 16;
-/** Scratch: desired velocity (3), tilt and lift (3), desired rates (3), rotor-speed offsets (3), Euler angles (3). */
-const DESIRED_VELOCITY = LAST_FEED_FORWARD + 2;
-const TILT = DESIRED_VELOCITY + 3;
-const DESIRED_RATES = TILT + 3;
-const OFFSETS = DESIRED_RATES + 3;
-const EULER = OFFSETS + 3;
-const BLOCK_SIZE = EULER + 3;
+const LAST_FEED_FORWARD = LAG_S + 3;
+const BLOCK_SIZE = LAST_FEED_FORWARD + 2;
 
 /**
  * The paper's Table 4 cascade as a `Controller` (kinds `paper-table4` and, with other gains,
@@ -143,20 +165,21 @@ export class CascadeController implements Controller {
     );
     initRateLoop(s, RATES, gains.tiltRate, gains.yawRate, model.maxRotorSpeedRadPerS);
     const scales = loopScales(model);
-    s[KP_HORIZONTAL] = gains.horizontalPosition.kp;
-    s[KP_VERTICAL] = gains.verticalPosition.kp;
-    s[KP_TILT] = gains.tiltAngle.kp;
-    s[KP_YAW] = gains.yawAngle.kp;
+    s[POSITION_ARGS + DV_KP_HORIZONTAL] = gains.horizontalPosition.kp;
+    s[POSITION_ARGS + DV_KP_VERTICAL] = gains.verticalPosition.kp;
+    s[POSITION_ARGS + DV_MAX_HORIZONTAL] = model.airframe.maxHorizontalSpeedMps;
+    s[POSITION_ARGS + DV_MAX_VERTICAL] = model.airframe.maxVerticalSpeedMps;
+    s[VELOCITY_ARGS + VL_GRAVITY] = model.gravityMps2;
+    s[VELOCITY_ARGS + VL_MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
+    s[VELOCITY_ARGS + VL_LIFT_SCALE] = scales.lift;
+    s[ATTITUDE_ARGS + DR_KP_TILT] = gains.tiltAngle.kp;
+    s[ATTITUDE_ARGS + DR_KP_YAW] = gains.yawAngle.kp;
+    s[RATE_ARGS + RL_LIMIT] = rateLimitRadPerS(model.maxRotorSpeedRadPerS);
+    s[RATE_ARGS + RL_ROLL_SCALE] = scales.roll;
+    s[RATE_ARGS + RL_PITCH_SCALE] = scales.pitch;
+    s[RATE_ARGS + RL_YAW_SCALE] = scales.yaw;
+    s[MIX_ARGS_AT + MIX_MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
     s[LAG_S] = 1 / gains.tiltAngle.kp;
-    s[SCALE_LIFT] = scales.lift;
-    s[SCALE_ROLL] = scales.roll;
-    s[SCALE_PITCH] = scales.pitch;
-    s[SCALE_YAW] = scales.yaw;
-    s[GRAVITY] = model.gravityMps2;
-    s[MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
-    s[MAX_HORIZONTAL_SPEED] = model.airframe.maxHorizontalSpeedMps;
-    s[MAX_VERTICAL_SPEED] = model.airframe.maxVerticalSpeedMps;
-    s[RATE_LIMIT] = rateLimitRadPerS(model.maxRotorSpeedRadPerS);
     s[HOVER_DENSITY] = Number.NaN;
     this.frame = model.airframe.frame;
   }
@@ -169,20 +192,6 @@ export class CascadeController implements Controller {
     this.s[LAST_FEED_FORWARD + 1] = 0;
   }
 
-  /**
-   * The acceleration feed-forward passed through the inverse of the angle loop's lag: the angle loop
-   * (K_P of Table 4's tilt angle, 1/s) makes the tilt follow its demand as a first-order lag of
-   * τ = 1/K_P (0.6 s for Table 4), so demanding a + τ·da/dt makes the tilt — and the acceleration —
-   * follow a itself. Zero when there is no feed-forward (the paper's step moves), so those fly as
-   * before bit for bit. World ENU, m/s²; `axis` 0 east, 1 north.
-   */
-  private leadCompensated(axis: 0 | 1, accelerationMps2: number, periodS: number): number {
-    const s = this.s;
-    const last = s[LAST_FEED_FORWARD + axis] ?? 0;
-    s[LAST_FEED_FORWARD + axis] = accelerationMps2;
-    return accelerationMps2 + ((s[LAG_S] ?? 0) * (accelerationMps2 - last)) / periodS;
-  }
-
   /** One control period: writes the four rotor speed commands (rad/s). */
   update(input: ControllerInput, out: ControllerOutput): void {
     const s = this.s;
@@ -190,85 +199,50 @@ export class CascadeController implements Controller {
     const sp = input.setpoint;
     eulerFromQuaternionInto(state.attitudeWxyz, 0, s, EULER);
     const heading = state.headingUnwrappedRad;
-    desiredVelocityInto(
-      s[KP_HORIZONTAL] ?? 0,
-      s[KP_VERTICAL] ?? 0,
-      s[MAX_HORIZONTAL_SPEED] ?? 0,
-      s[MAX_VERTICAL_SPEED] ?? 0,
-      sp,
-      state.positionWorldM,
-      heading,
-      s,
-      DESIRED_VELOCITY,
-    );
+    s[POSITION_ARGS + DV_HEADING] = heading;
+    desiredVelocityFrom(s, POSITION_ARGS, sp, state.positionWorldM, s, DESIRED_VELOCITY);
     const feedForward = sp.mode === 'position';
     const accel = sp.accelerationFeedForwardWorldMps2;
-    const gravity = s[GRAVITY] ?? 0;
     // A vertical acceleration feed-forward a_z asks for thrust m·(g + a_z): the hover speed × √(1 + a_z/g)
     // (thrust ∝ ω², paper eq. 4); 1 × hover exactly when there is none (then skipped: the same bits).
-    const climbRatio = (feedForward ? (accel[2] ?? 0) : 0) / gravity;
+    const climbRatio = (feedForward ? (accel[2] ?? 0) : 0) / (s[VELOCITY_ARGS + VL_GRAVITY] ?? 0);
     const density = input.airDensityKgPerM3;
     if (density !== s[HOVER_DENSITY]) {
       s[HOVER_DENSITY] = density;
       s[HOVER] = hoverRotorSpeedRadPerS(this.model, density);
     }
     const hoverInAir = s[HOVER] ?? 0;
-    const hover = climbRatio === 0 ? hoverInAir : hoverInAir * Math.sqrt(Math.max(0, 1 + climbRatio));
-    const wMax = s[MAX_ROTOR_SPEED] ?? 0;
-    const accelEast = this.leadCompensated(0, feedForward ? (accel[0] ?? 0) : 0, input.periodS);
-    const accelNorth = this.leadCompensated(1, feedForward ? (accel[1] ?? 0) : 0, input.periodS);
-    velocityLoop(
-      s,
-      VELOCITY,
-      s,
-      DESIRED_VELOCITY,
-      state.velocityWorldMps,
-      accelEast,
-      accelNorth,
-      s[EULER + EULER_YAW] ?? 0,
-      gravity,
-      hover,
-      wMax,
-      s[SCALE_LIFT] ?? 0,
-      s,
-      TILT,
-    );
-    desiredRatesInto(
-      s[KP_TILT] ?? 0,
-      s[KP_YAW] ?? 0,
-      s[TILT + TILT_ROLL] ?? 0,
-      s[TILT + TILT_PITCH] ?? 0,
-      s[EULER + EULER_ROLL] ?? 0,
-      s[EULER + EULER_PITCH] ?? 0,
-      sp.yawRad,
-      heading,
-      feedForward ? 0 : sp.yawRateRadPerS,
-      s,
-      DESIRED_RATES,
-    );
-    rateLoop(
-      s,
-      RATES,
-      s[RATE_LIMIT] ?? 0,
-      s[DESIRED_RATES + RATE_ROLL] ?? 0,
-      s[DESIRED_RATES + RATE_PITCH] ?? 0,
-      s[DESIRED_RATES + RATE_YAW] ?? 0,
-      state.bodyRatesRadPerS,
-      s[SCALE_ROLL] ?? 0,
-      s[SCALE_PITCH] ?? 0,
-      s[SCALE_YAW] ?? 0,
-      s,
-      OFFSETS,
-    );
-    mixRotorSpeeds(
-      this.frame,
-      s[TILT + TILT_LIFT] ?? 0,
-      s[OFFSETS + OFFSET_ROLL] ?? 0,
-      s[OFFSETS + OFFSET_PITCH] ?? 0,
-      s[OFFSETS + OFFSET_YAW] ?? 0,
-      wMax,
-      out.rotorSpeedsRadPerS,
-    );
+    s[VELOCITY_ARGS + VL_HOVER] =
+      climbRatio === 0 ? hoverInAir : hoverInAir * Math.sqrt(Math.max(0, 1 + climbRatio));
+    // The acceleration feed-forward passed through the inverse of the angle loop's lag: the angle loop
+    // (K_P of Table 4's tilt angle, 1/s) makes the tilt follow its demand as a first-order lag of
+    // τ = 1/K_P (0.6 s for Table 4), so demanding a + τ·da/dt makes the tilt — and the acceleration —
+    // follow a itself. Zero when there is no feed-forward (the paper's step moves), so those fly as
+    // before bit for bit. World ENU, m/s².
+    const lagS = s[LAG_S] ?? 0;
+    const periodS = input.periodS;
+    const east = feedForward ? (accel[0] ?? 0) : 0;
+    const lastEast = s[LAST_FEED_FORWARD] ?? 0;
+    s[LAST_FEED_FORWARD] = east;
+    s[VELOCITY_ARGS + VL_FEED_FORWARD_X] = east + (lagS * (east - lastEast)) / periodS;
+    const north = feedForward ? (accel[1] ?? 0) : 0;
+    const lastNorth = s[LAST_FEED_FORWARD + 1] ?? 0;
+    s[LAST_FEED_FORWARD + 1] = north;
+    s[VELOCITY_ARGS + VL_FEED_FORWARD_Y] = north + (lagS * (north - lastNorth)) / periodS;
+    s[VELOCITY_ARGS + VL_YAW] = s[EULER + EULER_YAW] ?? 0;
+    velocityLoop(s, VELOCITY, s, DESIRED_VELOCITY, state.velocityWorldMps, s, VELOCITY_ARGS, s, TILT);
+    s[ATTITUDE_ARGS + DR_ROLL_DESIRED] = s[TILT + TILT_ROLL] ?? 0;
+    s[ATTITUDE_ARGS + DR_PITCH_DESIRED] = s[TILT + TILT_PITCH] ?? 0;
+    s[ATTITUDE_ARGS + DR_ROLL] = s[EULER + EULER_ROLL] ?? 0;
+    s[ATTITUDE_ARGS + DR_PITCH] = s[EULER + EULER_PITCH] ?? 0;
+    s[ATTITUDE_ARGS + DR_YAW_TARGET] = sp.yawRad;
+    s[ATTITUDE_ARGS + DR_HEADING] = heading;
+    s[ATTITUDE_ARGS + DR_YAW_RATE] = feedForward ? 0 : sp.yawRateRadPerS;
+    // The desired rates land where the rate loop reads them, its offsets where the mixer reads them.
+    desiredRatesFrom(s, ATTITUDE_ARGS, s, RATE_ARGS + RL_ROLL);
+    rateLoop(s, RATES, s, RATE_ARGS, state.bodyRatesRadPerS, s, MIX_ARGS_AT + MIX_ROLL);
+    s[MIX_ARGS_AT + MIX_LIFT] = s[TILT + TILT_LIFT] ?? 0;
+    mixRotorSpeedsFrom(this.frame, s, MIX_ARGS_AT, out.rotorSpeedsRadPerS);
     out.kind = 'rotorSpeeds';
   }
 }

@@ -23,6 +23,7 @@
  * for the paper's step moves, which carry no feed-forward.
  */
 import type { Controller, ControllerFactory, ControllerInput, ControllerOutput } from './controller.ts';
+import { hypot2, hypot3 } from '../math/hypot.ts';
 
 /** Gains of `geometric-se3`, with their units and defaults. */
 export const GEOMETRIC_SE3_GAINS = {
@@ -70,6 +71,14 @@ function rotationOf(q: ArrayLike<number>, out: Float64Array): void {
   out[8] = 1 - 2 * (x * x + y * y);
 }
 
+/** E = R_dᵀR into `out`, all row-major 3×3 (E_ij = Σ_k R_d,ki·R_kj). */
+function errorMatrix(rd: Float64Array, r: Float64Array, out: Float64Array): void {
+  for (let i = 0; i < 3; i++)
+    for (let j = 0; j < 3; j++)
+      out[3 * i + j] =
+        (rd[i] ?? 0) * (r[j] ?? 0) + (rd[3 + i] ?? 0) * (r[3 + j] ?? 0) + (rd[6 + i] ?? 0) * (r[6 + j] ?? 0);
+}
+
 export class GeometricSe3Controller implements Controller {
   private readonly r = new Float64Array(9);
   private readonly rd = new Float64Array(9);
@@ -77,6 +86,12 @@ export class GeometricSe3Controller implements Controller {
   private readonly integral = new Float64Array(3);
   /** The acceleration feed-forward of the last period, world ENU, m/s² (for its rate of change). */
   private readonly lastFeedForwardMps2 = new Float64Array(2);
+  /** E = R_dᵀR of this period, row-major. */
+  private readonly e = new Float64Array(9);
+  /** tan of the largest tilt (a constant of the gains). */
+  private readonly tanMaxTilt: number;
+  /** The tilt loop's lag k_Ω/k_R, s (module comment). */
+  private readonly lagS: number;
 
   constructor(
     private readonly gains: GeometricSe3Gains,
@@ -84,20 +99,14 @@ export class GeometricSe3Controller implements Controller {
     private readonly inertiaKgM2: readonly [number, number, number],
     /** The scene's gravity, m/s². */
     private readonly gravityMps2 = DEFAULT_GRAVITY_MPS2,
-  ) {}
+  ) {
+    this.tanMaxTilt = Math.tan((gains.maxTiltDeg * Math.PI) / 180);
+    this.lagS = gains.attitudePerS2 > 0 ? gains.ratePerS / gains.attitudePerS2 : 0;
+  }
 
   reset(): void {
     this.integral.fill(0);
     this.lastFeedForwardMps2.fill(0);
-  }
-
-  /** The acceleration feed-forward on `axis` with the tilt loop's lag led (module comment), m/s². */
-  private leadCompensated(axis: 0 | 1, accelerationMps2: number, periodS: number): number {
-    const last = this.lastFeedForwardMps2[axis] ?? 0;
-    this.lastFeedForwardMps2[axis] = accelerationMps2;
-    const g = this.gains;
-    const lagS = g.attitudePerS2 > 0 ? g.ratePerS / g.attitudePerS2 : 0;
-    return accelerationMps2 + (lagS * (accelerationMps2 - last)) / periodS;
   }
 
   update(input: ControllerInput, out: ControllerOutput): void {
@@ -128,7 +137,7 @@ export class GeometricSe3Controller implements Controller {
       vdx = kpOverKv * ((sp.positionWorldM[0] ?? 0) - (p[0] ?? 0));
       vdy = kpOverKv * ((sp.positionWorldM[1] ?? 0) - (p[1] ?? 0));
       const limit = Math.min(sp.speedLimitMps, input.airframe.maxHorizontalSpeedMps);
-      const demand = Math.hypot(vdx, vdy);
+      const demand = hypot2(vdx, vdy);
       if (demand > limit) {
         vdx *= limit / demand;
         vdy *= limit / demand;
@@ -158,10 +167,18 @@ export class GeometricSe3Controller implements Controller {
         next > MAX_INTEGRAL_MS ? MAX_INTEGRAL_MS : next < -MAX_INTEGRAL_MS ? -MAX_INTEGRAL_MS : next;
     }
     const ki = g.integralPerS3;
-    const feedForward = (k: 0 | 1): number =>
-      this.leadCompensated(k, sticks ? 0 : (sp.accelerationFeedForwardWorldMps2[k] ?? 0), input.periodS);
-    const ax = feedForward(0) + ki * (integral[0] ?? 0);
-    const ay = feedForward(1) + ki * (integral[1] ?? 0);
+    const accel = sp.accelerationFeedForwardWorldMps2;
+    // The acceleration feed-forward with the tilt loop's lag led (module comment), m/s².
+    const last = this.lastFeedForwardMps2;
+    const lagS = this.lagS;
+    const ffx = sticks ? 0 : (accel[0] ?? 0);
+    const ffy = sticks ? 0 : (accel[1] ?? 0);
+    const ledX = ffx + (lagS * (ffx - (last[0] ?? 0))) / input.periodS;
+    const ledY = ffy + (lagS * (ffy - (last[1] ?? 0))) / input.periodS;
+    last[0] = ffx;
+    last[1] = ffy;
+    const ax = ledX + ki * (integral[0] ?? 0);
+    const ay = ledY + ki * (integral[1] ?? 0);
     // Vertically the thrust magnitude acts at once (no tilt to wait for): no lead.
     const az = (sticks ? 0 : (sp.accelerationFeedForwardWorldMps2[2] ?? 0)) + ki * (integral[2] ?? 0);
     // Thrust vector per unit mass (eq. 11): k_v·(v_d − v) = −k_p·e_p − k_v·e_v while the cap is off.
@@ -169,13 +186,13 @@ export class GeometricSe3Controller implements Controller {
     let fy = g.velocityPerS * (vdy - (v[1] ?? 0)) + ay;
     const gravity = this.gravityMps2;
     const fz = Math.max(0.1 * gravity, g.velocityPerS * (vdz - (v[2] ?? 0)) + az + gravity);
-    const horizontal = Math.hypot(fx, fy);
-    const maxHorizontal = fz * Math.tan((g.maxTiltDeg * Math.PI) / 180);
+    const horizontal = hypot2(fx, fy);
+    const maxHorizontal = fz * this.tanMaxTilt;
     if (horizontal > maxHorizontal) {
       fx *= maxHorizontal / horizontal;
       fy *= maxHorizontal / horizontal;
     }
-    const norm = Math.hypot(fx, fy, fz);
+    const norm = hypot3(fx, fy, fz);
     // Desired frame: b3 along the thrust, b1 toward the heading.
     const b3x = fx / norm;
     const b3y = fy / norm;
@@ -185,7 +202,7 @@ export class GeometricSe3Controller implements Controller {
     let b2x = b3y * 0 - b3z * c1y;
     let b2y = b3z * c1x - b3x * 0;
     let b2z = b3x * c1y - b3y * c1x;
-    const n2 = Math.hypot(b2x, b2y, b2z);
+    const n2 = hypot3(b2x, b2y, b2z);
     b2x /= n2;
     b2y /= n2;
     b2z /= n2;
@@ -207,21 +224,23 @@ export class GeometricSe3Controller implements Controller {
     // Collective thrust: the thrust vector projected on the body z axis (third column of R).
     out.collectiveThrustN = m * (fx * (r[2] ?? 0) + fy * (r[5] ?? 0) + fz * (r[8] ?? 0));
     // e_R = ½ (R_dᵀR − RᵀR_d)^∨: with E = R_dᵀR, e_R = ½ (E32 − E23, E13 − E31, E21 − E12).
-    const e = (i: number, j: number): number =>
-      (rd[i] ?? 0) * (r[j] ?? 0) + (rd[3 + i] ?? 0) * (r[3 + j] ?? 0) + (rd[6 + i] ?? 0) * (r[6 + j] ?? 0);
-    const eRx = 0.5 * (e(2, 1) - e(1, 2));
-    const eRy = 0.5 * (e(0, 2) - e(2, 0));
-    const eRz = 0.5 * (e(1, 0) - e(0, 1));
+    const e = this.e;
+    errorMatrix(rd, r, e);
+    const eRx = 0.5 * ((e[7] ?? 0) - (e[5] ?? 0));
+    const eRy = 0.5 * ((e[2] ?? 0) - (e[6] ?? 0));
+    const eRz = 0.5 * ((e[3] ?? 0) - (e[1] ?? 0));
     // Ω_d = (0, 0, ψ̇_d) in the desired frame, seen in the body frame: RᵀR_d·Ω_d = ψ̇_d · (Eᵀ)_{:,3}.
     const yawRate = turning ? sp.yawRateRadPerS : 0;
     const om = state.bodyRatesRadPerS;
     const wx = om[0] ?? 0;
     const wy = om[1] ?? 0;
     const wz = om[2] ?? 0;
-    const eWx = wx - yawRate * e(2, 0);
-    const eWy = wy - yawRate * e(2, 1);
-    const eWz = wz - yawRate * e(2, 2);
-    const [jx, jy, jz] = this.inertiaKgM2;
+    const eWx = wx - yawRate * (e[6] ?? 0);
+    const eWy = wy - yawRate * (e[7] ?? 0);
+    const eWz = wz - yawRate * (e[8] ?? 0);
+    const jx = this.inertiaKgM2[0];
+    const jy = this.inertiaKgM2[1];
+    const jz = this.inertiaKgM2[2];
     const torque = out.torqueBodyNm;
     torque[0] = jx * (-g.attitudePerS2 * eRx - g.ratePerS * eWx) + (jz - jy) * wy * wz;
     torque[1] = jy * (-g.attitudePerS2 * eRy - g.ratePerS * eWy) + (jx - jz) * wz * wx;

@@ -37,6 +37,36 @@ export function mixRotorSpeeds(
   maxRotorSpeedRadPerS: number,
   out: Float64Array,
 ): void {
+  const args = scratch;
+  args[MIX_LIFT] = liftRadPerS;
+  args[MIX_ROLL] = rollOffsetRadPerS;
+  args[MIX_PITCH] = pitchOffsetRadPerS;
+  args[MIX_YAW] = yawOffsetRadPerS;
+  args[MIX_MAX_ROTOR_SPEED] = maxRotorSpeedRadPerS;
+  mixRotorSpeedsFrom(frame, args, 0, out);
+}
+
+/** Where `mixRotorSpeedsFrom` reads its numbers in `args` (rad/s; as `mixRotorSpeeds`'s arguments). */
+export const MIX_LIFT = 0;
+export const MIX_ROLL = 1;
+export const MIX_PITCH = 2;
+export const MIX_YAW = 3;
+export const MIX_MAX_ROTOR_SPEED = 4;
+export const MIX_ARGS = 5;
+const scratch = new Float64Array(MIX_ARGS);
+
+/** `mixRotorSpeeds` with its numbers at `args[a + MIX_…]` (no boxed arguments). */
+export function mixRotorSpeedsFrom(
+  frame: FrameLayout,
+  args: Float64Array,
+  a: number,
+  out: Float64Array,
+): void {
+  const liftRadPerS = args[a + MIX_LIFT] ?? 0;
+  const rollOffsetRadPerS = args[a + MIX_ROLL] ?? 0;
+  const pitchOffsetRadPerS = args[a + MIX_PITCH] ?? 0;
+  const yawOffsetRadPerS = args[a + MIX_YAW] ?? 0;
+  const maxRotorSpeedRadPerS = args[a + MIX_MAX_ROTOR_SPEED] ?? 0;
   let w1: number;
   let w2: number;
   let w3: number;

@@ -21,8 +21,10 @@ export interface PidGains {
 
 /**
  * Where one PID keeps its numbers in a `Float64Array` block (`PID_SIZE` slots from an offset): the
- * gains, the output limits, the integral band, the error sum and the previous error. The cascade keeps
- * all its loops in one block (one object to read per control period instead of one per loop).
+ * gains, the output limits, the integral band, the error sum and the previous error, and the error in
+ * and the output out of `pidStep`. The cascade keeps all its loops in one block (one object to read per
+ * control period instead of one per loop), and its numbers pass through the block rather than as
+ * arguments and return values, which V8 boxes (allocates) in calls it does not inline.
  */
 export const PID_KP = 0;
 export const PID_KI = 1;
@@ -32,7 +34,11 @@ export const PID_MAX = 4;
 export const PID_BAND = 5;
 export const PID_SUM = 6;
 export const PID_PREVIOUS = 7;
-export const PID_SIZE = 8;
+/** `pidStep`'s input, e = desired − actual. */
+export const PID_ERROR = 8;
+/** `pidStep`'s output. */
+export const PID_OUTPUT = 9;
+export const PID_SIZE = 10;
 
 /** Writes a fresh PID into `s` at `o` (layout above): sums cleared. */
 export function initPid(
@@ -51,13 +57,17 @@ export function initPid(
   s[o + PID_BAND] = integralBand;
   s[o + PID_SUM] = 0;
   s[o + PID_PREVIOUS] = 0;
+  s[o + PID_ERROR] = 0;
+  s[o + PID_OUTPUT] = 0;
 }
 
 /**
- * One control step of the PID stored in `s` at `o` with error e = desired − actual; returns the new
- * output (positional form with conditional integration and integral separation, module comment).
+ * One control step of the PID stored in `s` at `o` with the error e = desired − actual at
+ * `s[o + PID_ERROR]`; writes the new output to `s[o + PID_OUTPUT]` (positional form with conditional
+ * integration and integral separation, module comment).
  */
-export function pidUpdate(s: Float64Array, o: number, error: number): number {
+export function pidStep(s: Float64Array, o: number): void {
+  const error = s[o + PID_ERROR] ?? 0;
   const e = Number.isFinite(error) ? error : 0;
   const kp = s[o + PID_KP] ?? 0;
   const ki = s[o + PID_KI] ?? 0;
@@ -74,7 +84,7 @@ export function pidUpdate(s: Float64Array, o: number, error: number): number {
   const winding = (unclamped > maxOutput && e > 0) || (unclamped < minOutput && e < 0);
   if (!winding) s[o + PID_SUM] = Math.abs(sum) > 1e-30 ? sum : 0;
   s[o + PID_PREVIOUS] = Math.abs(e) > 1e-30 ? e : 0; // never subnormal (slow arithmetic)
-  return u;
+  s[o + PID_OUTPUT] = u;
 }
 
 /** Clears the sums of the PID stored in `s` at `o`. */
@@ -88,7 +98,7 @@ export function resetPid(s: Float64Array, o: number): void {
  * with output limits, conditional integration and optional integral separation (see the module
  * comment; it equals the paper's incremental eq. 20 whenever nothing saturates). Call
  * `update` once per control period with error = desired − actual, in the loop's own units.
- * (A block of its own for `pidUpdate`.)
+ * (A block of its own for `pidStep`.)
  */
 export class PositionalPid {
   private readonly s = new Float64Array(PID_SIZE);
@@ -111,7 +121,9 @@ export class PositionalPid {
 
   /** One control step with error e = desired − actual; returns the new output. */
   update(error: number): number {
-    return pidUpdate(this.s, 0, error);
+    this.s[PID_ERROR] = error;
+    pidStep(this.s, 0);
+    return this.s[PID_OUTPUT] ?? 0;
   }
 
   reset(): void {

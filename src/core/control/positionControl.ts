@@ -6,6 +6,7 @@
  * the position it had when centred. World ENU, m and m/s.
  */
 import { clamp } from '../math/angles.ts';
+import { hypot2 } from '../math/hypot.ts';
 import type { Airframe } from '../vehicle/airframe.ts';
 import type { ControllerSetpoint } from './controller.ts';
 
@@ -27,34 +28,39 @@ export function desiredVelocity(
   airframe: Airframe,
   out: Float64Array,
 ): void {
-  desiredVelocityInto(
-    gains.horizontalPerS,
-    gains.verticalPerS,
-    airframe.maxHorizontalSpeedMps,
-    airframe.maxVerticalSpeedMps,
-    sp,
-    positionWorldM,
-    headingRad,
-    out,
-    0,
-  );
+  const args = scratch;
+  args[DV_KP_HORIZONTAL] = gains.horizontalPerS;
+  args[DV_KP_VERTICAL] = gains.verticalPerS;
+  args[DV_MAX_HORIZONTAL] = airframe.maxHorizontalSpeedMps;
+  args[DV_MAX_VERTICAL] = airframe.maxVerticalSpeedMps;
+  args[DV_HEADING] = headingRad;
+  desiredVelocityFrom(args, 0, sp, positionWorldM, out, 0);
 }
 
 /**
- * `desiredVelocity` with the gains (1/s) and the airframe's speed limits (m/s) as numbers, writing
- * `out[o … o + 2]`.
+ * Where `desiredVelocityFrom` reads its numbers in `args`: the gains (1/s), the airframe's speed
+ * limits (m/s) and the unwrapped heading (rad).
  */
-export function desiredVelocityInto(
-  horizontalPerS: number,
-  verticalPerS: number,
-  maxHorizontalSpeedMps: number,
-  maxVerticalSpeedMps: number,
+export const DV_KP_HORIZONTAL = 0;
+export const DV_KP_VERTICAL = 1;
+export const DV_MAX_HORIZONTAL = 2;
+export const DV_MAX_VERTICAL = 3;
+export const DV_HEADING = 4;
+export const DV_ARGS = 5;
+const scratch = new Float64Array(DV_ARGS);
+
+/** `desiredVelocity` with its numbers at `args[a + DV_…]`, writing `out[o … o + 2]`. */
+export function desiredVelocityFrom(
+  args: Float64Array,
+  a: number,
   sp: ControllerSetpoint,
   positionWorldM: ArrayLike<number>,
-  headingRad: number,
   out: Float64Array,
   o: number,
 ): void {
+  const horizontalPerS = args[a + DV_KP_HORIZONTAL] ?? 0;
+  const verticalPerS = args[a + DV_KP_VERTICAL] ?? 0;
+  const headingRad = args[a + DV_HEADING] ?? 0;
   const x = positionWorldM[0] ?? 0;
   const y = positionWorldM[1] ?? 0;
   const z = positionWorldM[2] ?? 0;
@@ -66,8 +72,7 @@ export function desiredVelocityInto(
     const ff = sp.velocityFeedForwardWorldMps;
     vdx = horizontalPerS * ((target[0] ?? 0) - x) + (ff[0] ?? 0);
     vdy = horizontalPerS * ((target[1] ?? 0) - y) + (ff[1] ?? 0);
-    vdz =
-      sp.descentRateMps > 0 ? -sp.descentRateMps : verticalPerS * ((target[2] ?? 0) - z) + (ff[2] ?? 0); // paper eq. 24
+    vdz = sp.descentRateMps > 0 ? -sp.descentRateMps : verticalPerS * ((target[2] ?? 0) - z) + (ff[2] ?? 0); // paper eq. 24
   } else {
     const stick = sp.stickVelocityHeadingMps;
     const forward = stick[0] ?? 0;
@@ -82,13 +87,14 @@ export function desiredVelocityInto(
     }
     vdz = up !== 0 ? up : verticalPerS * ((target[2] ?? 0) - z);
   }
-  const limit = Math.min(sp.speedLimitMps, maxHorizontalSpeedMps);
-  const speed = Math.hypot(vdx, vdy);
+  const limit = Math.min(sp.speedLimitMps, args[a + DV_MAX_HORIZONTAL] ?? 0);
+  const speed = hypot2(vdx, vdy);
   if (speed > limit) {
     vdx *= limit / speed;
     vdy *= limit / speed;
   }
   out[o] = vdx;
   out[o + 1] = vdy;
-  out[o + 2] = clamp(vdz, -maxVerticalSpeedMps, maxVerticalSpeedMps);
+  const maxVertical = args[a + DV_MAX_VERTICAL] ?? 0;
+  out[o + 2] = clamp(vdz, -maxVertical, maxVertical);
 }

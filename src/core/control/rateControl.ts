@@ -6,7 +6,7 @@
  */
 import { clamp, DEG_PER_RAD } from '../math/angles.ts';
 import { CASCADE_LIMITS } from './gains.ts';
-import { initPid, PID_SIZE, pidUpdate, resetPid, type PidGains } from './pid.ts';
+import { initPid, PID_ERROR, PID_OUTPUT, PID_SIZE, pidStep, resetPid, type PidGains } from './pid.ts';
 import type { DesiredRatesDegPerS } from './attitudeControl.ts';
 
 /** Rotor-speed offsets per axis, rad/s (roll right side down +, pitch nose down +, yaw counter-clockwise +). */
@@ -57,30 +57,45 @@ export function resetRateLoop(s: Float64Array, o: number): void {
 }
 
 /**
- * One control period of the rate loop stored in `s` at `o`, from the desired rates (deg/s) and the
- * measured body rates (rad/s), scaled per axis (`AxisScales`), bounded to ±`limitRadPerS`; writes the offsets (rad/s) at
- * `out[r + OFFSET_ROLL]`, `[r + OFFSET_PITCH]`, `[r + OFFSET_YAW]`.
+ * Where `rateLoop` reads its numbers in `args`: the bound of each offset (rad/s), the desired roll,
+ * pitch and yaw rates (deg/s) and the three axis scales (`AxisScales`).
+ */
+export const RL_LIMIT = 0;
+export const RL_ROLL = 1;
+export const RL_PITCH = 2;
+export const RL_YAW = 3;
+export const RL_ROLL_SCALE = 4;
+export const RL_PITCH_SCALE = 5;
+export const RL_YAW_SCALE = 6;
+export const RL_ARGS = 7;
+
+/**
+ * One control period of the rate loop stored in `s` at `o`, from the desired rates (deg/s, at
+ * `args[a + RL_…]`) and the measured body rates (rad/s), scaled per axis and bounded to ±the limit;
+ * writes the offsets (rad/s) at `out[r + OFFSET_ROLL]`, `[r + OFFSET_PITCH]`, `[r + OFFSET_YAW]`.
  */
 export function rateLoop(
   s: Float64Array,
   o: number,
-  limitRadPerS: number,
-  rollDegPerS: number,
-  pitchDegPerS: number,
-  yawDegPerS: number,
+  args: Float64Array,
+  a: number,
   bodyRatesRadPerS: ArrayLike<number>,
-  rollScale: number,
-  pitchScale: number,
-  yawScale: number,
   out: Float64Array,
   r: number,
 ): void {
-  const l = limitRadPerS;
-  const roll = pidUpdate(s, o, rollDegPerS - (bodyRatesRadPerS[0] ?? 0) * DEG_PER_RAD) * rollScale;
-  const pitch =
-    pidUpdate(s, o + PID_SIZE, pitchDegPerS - (bodyRatesRadPerS[1] ?? 0) * DEG_PER_RAD) * pitchScale;
-  const yaw =
-    pidUpdate(s, o + 2 * PID_SIZE, yawDegPerS - (bodyRatesRadPerS[2] ?? 0) * DEG_PER_RAD) * yawScale;
+  const l = args[a + RL_LIMIT] ?? 0;
+  const rollPid = o;
+  const pitchPid = o + PID_SIZE;
+  const yawPid = o + 2 * PID_SIZE;
+  s[rollPid + PID_ERROR] = (args[a + RL_ROLL] ?? 0) - (bodyRatesRadPerS[0] ?? 0) * DEG_PER_RAD;
+  pidStep(s, rollPid);
+  s[pitchPid + PID_ERROR] = (args[a + RL_PITCH] ?? 0) - (bodyRatesRadPerS[1] ?? 0) * DEG_PER_RAD;
+  pidStep(s, pitchPid);
+  s[yawPid + PID_ERROR] = (args[a + RL_YAW] ?? 0) - (bodyRatesRadPerS[2] ?? 0) * DEG_PER_RAD;
+  pidStep(s, yawPid);
+  const roll = (s[rollPid + PID_OUTPUT] ?? 0) * (args[a + RL_ROLL_SCALE] ?? 0);
+  const pitch = (s[pitchPid + PID_OUTPUT] ?? 0) * (args[a + RL_PITCH_SCALE] ?? 0);
+  const yaw = (s[yawPid + PID_OUTPUT] ?? 0) * (args[a + RL_YAW_SCALE] ?? 0);
   out[r + OFFSET_ROLL] = clamp(roll, -l, l);
   out[r + OFFSET_PITCH] = clamp(pitch, -l, l);
   out[r + OFFSET_YAW] = clamp(yaw, -l, l);
@@ -89,11 +104,10 @@ export function rateLoop(
 /** The rate loop with a block of its own (`rateLoop`). */
 export class RateControl {
   private readonly s = new Float64Array(RATE_LOOP_SIZE);
-  private readonly result = new Float64Array(3);
-  private readonly limitRadPerS: number;
+  private readonly args = new Float64Array(RL_ARGS + 3);
 
   constructor(tilt: PidGains, yaw: PidGains, maxRotorSpeedRadPerS: number) {
-    this.limitRadPerS = rateLimitRadPerS(maxRotorSpeedRadPerS);
+    this.args[RL_LIMIT] = rateLimitRadPerS(maxRotorSpeedRadPerS);
     initRateLoop(this.s, 0, tilt, yaw, maxRotorSpeedRadPerS);
   }
 
@@ -108,24 +122,17 @@ export class RateControl {
     scales: AxisScales,
     out: RotorOffsetsRadPerS,
   ): RotorOffsetsRadPerS {
-    const r = this.result;
-    rateLoop(
-      this.s,
-      0,
-      this.limitRadPerS,
-      desired.rollDegPerS,
-      desired.pitchDegPerS,
-      desired.yawDegPerS,
-      bodyRatesRadPerS,
-      scales.roll,
-      scales.pitch,
-      scales.yaw,
-      r,
-      0,
-    );
-    out.rollRadPerS = r[OFFSET_ROLL] ?? 0;
-    out.pitchRadPerS = r[OFFSET_PITCH] ?? 0;
-    out.yawRadPerS = r[OFFSET_YAW] ?? 0;
+    const r = this.args;
+    r[RL_ROLL] = desired.rollDegPerS;
+    r[RL_PITCH] = desired.pitchDegPerS;
+    r[RL_YAW] = desired.yawDegPerS;
+    r[RL_ROLL_SCALE] = scales.roll;
+    r[RL_PITCH_SCALE] = scales.pitch;
+    r[RL_YAW_SCALE] = scales.yaw;
+    rateLoop(this.s, 0, r, 0, bodyRatesRadPerS, r, RL_ARGS);
+    out.rollRadPerS = r[RL_ARGS + OFFSET_ROLL] ?? 0;
+    out.pitchRadPerS = r[RL_ARGS + OFFSET_PITCH] ?? 0;
+    out.yawRadPerS = r[RL_ARGS + OFFSET_YAW] ?? 0;
     return out;
   }
 }

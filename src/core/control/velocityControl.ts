@@ -8,7 +8,17 @@
  */
 import { clamp, DEG_PER_RAD } from '../math/angles.ts';
 import { CASCADE_LIMITS } from './gains.ts';
-import { initPid, PID_MAX, PID_MIN, PID_SIZE, pidUpdate, resetPid, type PidGains } from './pid.ts';
+import {
+  initPid,
+  PID_ERROR,
+  PID_MAX,
+  PID_MIN,
+  PID_OUTPUT,
+  PID_SIZE,
+  pidStep,
+  resetPid,
+  type PidGains,
+} from './pid.ts';
 
 /** What the velocity loop asks of the attitude loop and the mixer. */
 export interface TiltAndLift {
@@ -21,6 +31,20 @@ export interface TiltAndLift {
 
 /** Slots of the velocity loop in a block (velocityLoop): three PIDs (east, north, up). */
 export const VELOCITY_LOOP_SIZE = 3 * PID_SIZE;
+/**
+ * Where `velocityLoop` reads its numbers in `args`: the acceleration feed-forward east and north
+ * (world ENU, m/s², zero in sticks mode), the measured heading (rad), gravity (m/s²), the hover rotor
+ * speed in this air (rad/s), ω_max (rad/s) and the lift scale (Table 4's lift gains onto this
+ * airframe, cascade.ts `loopScales`).
+ */
+export const VL_FEED_FORWARD_X = 0;
+export const VL_FEED_FORWARD_Y = 1;
+export const VL_YAW = 2;
+export const VL_GRAVITY = 3;
+export const VL_HOVER = 4;
+export const VL_MAX_ROTOR_SPEED = 5;
+export const VL_LIFT_SCALE = 6;
+export const VL_ARGS = 7;
 /** Where `velocityLoop` writes its output in `out`: pitch and roll, deg, then the lift, rad/s. */
 export const TILT_PITCH = 0;
 export const TILT_ROLL = 1;
@@ -48,33 +72,32 @@ export function resetVelocityLoop(s: Float64Array, o: number): void {
 }
 
 /**
- * One control period of the velocity loop stored in `s` at `o`. Velocities world ENU, m/s, the
- * desired at `desired[d … d + 2]`; `accelerationFeedForward` world ENU, m/s² (zero in sticks mode);
- * `yawRad` the measured heading; `hoverRadPerS` the hover rotor speed in this air; `liftScale` maps
- * Table 4's lift gains onto this airframe (cascade.ts `loopScales`). Writes pitch and roll (deg) and
- * the lift (rad/s) at `out[t + TILT_PITCH]`, `[t + TILT_ROLL]`, `[t + TILT_LIFT]`.
+ * One control period of the velocity loop stored in `s` at `o`: velocities world ENU, m/s, the desired
+ * at `desired[d … d + 2]`, the other inputs at `args[a + VL_…]`. Writes pitch and roll (deg) and the
+ * lift (rad/s) at `out[t + TILT_PITCH]`, `[t + TILT_ROLL]`, `[t + TILT_LIFT]`.
  */
 export function velocityLoop(
   s: Float64Array,
   o: number,
-  desired: ArrayLike<number>,
+  desired: Float64Array,
   d: number,
   velocityWorldMps: ArrayLike<number>,
-  accelerationFeedForwardX: number,
-  accelerationFeedForwardY: number,
-  yawRad: number,
-  gravityMps2: number,
-  hoverRadPerS: number,
-  maxRotorSpeedRadPerS: number,
-  liftScale: number,
+  args: Float64Array,
+  a: number,
   out: Float64Array,
   t: number,
 ): void {
-  const accelEast =
-    pidUpdate(s, o, (desired[d] ?? 0) - (velocityWorldMps[0] ?? 0)) + accelerationFeedForwardX;
-  const accelNorth =
-    pidUpdate(s, o + PID_SIZE, (desired[d + 1] ?? 0) - (velocityWorldMps[1] ?? 0)) +
-    accelerationFeedForwardY;
+  const east = o;
+  const north = o + PID_SIZE;
+  const up = o + 2 * PID_SIZE;
+  s[east + PID_ERROR] = (desired[d] ?? 0) - (velocityWorldMps[0] ?? 0);
+  pidStep(s, east);
+  s[north + PID_ERROR] = (desired[d + 1] ?? 0) - (velocityWorldMps[1] ?? 0);
+  pidStep(s, north);
+  const accelEast = (s[east + PID_OUTPUT] ?? 0) + (args[a + VL_FEED_FORWARD_X] ?? 0);
+  const accelNorth = (s[north + PID_OUTPUT] ?? 0) + (args[a + VL_FEED_FORWARD_Y] ?? 0);
+  const yawRad = args[a + VL_YAW] ?? 0;
+  const gravityMps2 = args[a + VL_GRAVITY] ?? 0;
   const cy = Math.cos(yawRad);
   const sy = Math.sin(yawRad);
   const accelForward = cy * accelEast + sy * accelNorth;
@@ -83,19 +106,23 @@ export function velocityLoop(
   out[t + TILT_PITCH] = clamp((accelForward / gravityMps2) * DEG_PER_RAD, -maxTilt, maxTilt);
   out[t + TILT_ROLL] = clamp((-accelLeft / gravityMps2) * DEG_PER_RAD, -maxTilt, maxTilt);
   // The lift limits bound the PID itself, so its sum cannot wind up on long climbs.
+  const maxRotorSpeedRadPerS = args[a + VL_MAX_ROTOR_SPEED] ?? 0;
+  const hoverRadPerS = args[a + VL_HOVER] ?? 0;
+  const liftScale = args[a + VL_LIFT_SCALE] ?? 0;
   const minLift = CASCADE_LIMITS.minLiftFraction * maxRotorSpeedRadPerS;
   const maxLift = CASCADE_LIMITS.maxLiftFraction * maxRotorSpeedRadPerS;
-  const up = o + 2 * PID_SIZE;
   s[up + PID_MIN] = (minLift - hoverRadPerS) / liftScale;
   s[up + PID_MAX] = (maxLift - hoverRadPerS) / liftScale;
-  const climb = pidUpdate(s, up, (desired[d + 2] ?? 0) - (velocityWorldMps[2] ?? 0));
+  s[up + PID_ERROR] = (desired[d + 2] ?? 0) - (velocityWorldMps[2] ?? 0);
+  pidStep(s, up);
+  const climb = s[up + PID_OUTPUT] ?? 0;
   out[t + TILT_LIFT] = clamp(hoverRadPerS + climb * liftScale, minLift, maxLift);
 }
 
 /** The velocity loop with a block of its own (`velocityLoop`). */
 export class VelocityControl {
   private readonly s = new Float64Array(VELOCITY_LOOP_SIZE);
-  private readonly result = new Float64Array(3);
+  private readonly args = new Float64Array(VL_ARGS + 6);
 
   constructor(horizontal: PidGains, vertical: PidGains, horizontalIntegralBandMps = Infinity) {
     initVelocityLoop(this.s, 0, horizontal, vertical, horizontalIntegralBandMps);
@@ -105,7 +132,11 @@ export class VelocityControl {
     resetVelocityLoop(this.s, 0);
   }
 
-  /** One control period (arguments as `velocityLoop`'s); writes and returns `out`. */
+  /**
+   * One control period. Velocities world ENU, m/s; `accelerationFeedForward` world ENU, m/s² (zero in
+   * sticks mode); `yawRad` the measured heading; `hoverRadPerS` the hover rotor speed in this air;
+   * `liftScale` maps Table 4's lift gains onto this airframe (cascade.ts `loopScales`).
+   */
   update(
     desiredWorldMps: ArrayLike<number>,
     velocityWorldMps: ArrayLike<number>,
@@ -118,26 +149,22 @@ export class VelocityControl {
     liftScale: number,
     out: TiltAndLift,
   ): TiltAndLift {
-    const r = this.result;
-    velocityLoop(
-      this.s,
-      0,
-      desiredWorldMps,
-      0,
-      velocityWorldMps,
-      accelerationFeedForwardX,
-      accelerationFeedForwardY,
-      yawRad,
-      gravityMps2,
-      hoverRadPerS,
-      maxRotorSpeedRadPerS,
-      liftScale,
-      r,
-      0,
-    );
-    out.pitchDeg = r[TILT_PITCH] ?? 0;
-    out.rollDeg = r[TILT_ROLL] ?? 0;
-    out.liftRadPerS = r[TILT_LIFT] ?? 0;
+    const r = this.args;
+    r[VL_FEED_FORWARD_X] = accelerationFeedForwardX;
+    r[VL_FEED_FORWARD_Y] = accelerationFeedForwardY;
+    r[VL_YAW] = yawRad;
+    r[VL_GRAVITY] = gravityMps2;
+    r[VL_HOVER] = hoverRadPerS;
+    r[VL_MAX_ROTOR_SPEED] = maxRotorSpeedRadPerS;
+    r[VL_LIFT_SCALE] = liftScale;
+    const d = VL_ARGS + 3;
+    r[d] = desiredWorldMps[0] ?? 0;
+    r[d + 1] = desiredWorldMps[1] ?? 0;
+    r[d + 2] = desiredWorldMps[2] ?? 0;
+    velocityLoop(this.s, 0, r, d, velocityWorldMps, r, 0, r, VL_ARGS);
+    out.pitchDeg = r[VL_ARGS + TILT_PITCH] ?? 0;
+    out.rollDeg = r[VL_ARGS + TILT_ROLL] ?? 0;
+    out.liftRadPerS = r[VL_ARGS + TILT_LIFT] ?? 0;
     return out;
   }
 }

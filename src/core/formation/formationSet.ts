@@ -150,7 +150,12 @@ export class FormationSet {
 
   /** One control period of every formation's current job. */
   update(host: FormationHost): void {
-    for (const f of this.formations) this.run(f, host);
+    // Indexed: no iterator allocated every control period.
+    const formations = this.formations;
+    for (let i = 0; i < formations.length; i++) {
+      const f = formations[i];
+      if (f !== undefined) this.run(f, host);
+    }
   }
 
   private run(f: Formation, host: FormationHost): void {

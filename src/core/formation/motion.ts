@@ -10,6 +10,7 @@
  */
 import { wrapPi } from '../math/angles.ts';
 import type { Drone } from '../sim/drone.ts';
+import { hypot2 } from '../math/hypot.ts';
 
 /** Writes member `index`'s point at progress `s` into `out` (world ENU, m). */
 export type MemberPath = (index: number, s: number, out: Float64Array) => void;
@@ -97,7 +98,7 @@ export class SynchronisedMotion {
       // The feed-forward does the following; the loop only trims, so allow the path speed plus margin.
       sp.speedLimitMps = Math.max(
         drone.speedMps,
-        Math.hypot(sp.feedForwardVelocityX, sp.feedForwardVelocityY) * 1.5 + 0.5,
+        hypot2(sp.feedForwardVelocityX, sp.feedForwardVelocityY) * 1.5 + 0.5,
       );
       sp.targetYawRad = (this.baseYawRad[i] ?? 0) + turn;
     }

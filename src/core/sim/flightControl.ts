@@ -5,7 +5,7 @@
  * and the allocation), and catches a controller that throws or returns non-finite values: the drone
  * then flies on with the paper's cascade and the simulation lands it (a safe stop).
  */
-import { BodyRateLoop, ThrustAllocation } from '../control/allocation.ts';
+import { ALLOCATE_DENSITY, ALLOCATE_THRUST, BodyRateLoop, ThrustAllocation } from '../control/allocation.ts';
 import { CascadeController } from '../control/cascade.ts';
 import {
   createControllerOutput,
@@ -147,7 +147,10 @@ export class FlightControl {
         this.rateLoop.torques(out.bodyRatesRadPerS, this.stateView.bodyRatesRadPerS, out.torqueBodyNm);
       }
       this.allocation ??= new ThrustAllocation(this.model);
-      this.allocation.allocate(out.collectiveThrustN, out.torqueBodyNm, density, rotorCommand);
+      const allocation = this.allocation;
+      allocation.args[ALLOCATE_THRUST] = out.collectiveThrustN;
+      allocation.args[ALLOCATE_DENSITY] = density;
+      allocation.allocateArgs(out.torqueBodyNm, rotorCommand);
     }
     const wMax = this.model.maxRotorSpeedRadPerS;
     for (let i = 0; i < 4; i++) {

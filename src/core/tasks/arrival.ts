@@ -5,6 +5,7 @@
 import { RAD_PER_DEG } from '../math/angles.ts';
 import type { Drone } from '../sim/drone.ts';
 import { VX, VY, VZ, WZ } from '../vehicle/state.ts';
+import { hypot3 } from '../math/hypot.ts';
 
 /** Arrival tolerances of motion commands. */
 export const ARRIVAL = {
@@ -24,13 +25,13 @@ export const ARRIVAL = {
 
 /** Speed of a drone, world ENU, m/s. */
 function speedOf(drone: Drone): number {
-  return Math.hypot(drone.state[VX] ?? 0, drone.state[VY] ?? 0, drone.state[VZ] ?? 0);
+  return hypot3(drone.state[VX] ?? 0, drone.state[VY] ?? 0, drone.state[VZ] ?? 0);
 }
 
 /** Whether a drone is within ARRIVAL of a world point (ENU, m) and slow. */
 export function arrivedAt(drone: Drone, x: number, y: number, z: number): boolean {
   return (
-    Math.hypot(drone.x - x, drone.y - y, drone.z - z) < ARRIVAL.positionM && speedOf(drone) < ARRIVAL.speedMps
+    hypot3(drone.x - x, drone.y - y, drone.z - z) < ARRIVAL.positionM && speedOf(drone) < ARRIVAL.speedMps
   );
 }
 

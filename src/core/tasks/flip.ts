@@ -10,6 +10,7 @@ import { wrapPi } from '../math/angles.ts';
 import { WX, WY } from '../vehicle/state.ts';
 import type { Drone } from '../sim/drone.ts';
 import type { Task, TaskContext } from './task.ts';
+import { hypot2, hypot3 } from '../math/hypot.ts';
 
 const BOOST_S = 0.2;
 const BOOST_FRACTION = 0.9;
@@ -100,8 +101,8 @@ export function flipManeuver(direction: FlipDirection): Task {
       else if (phase === 'brake') drive(drone, SPIN_LIFT_FRACTION, -1);
       else if (phase === 'recover') {
         const sp = drone.setpoint;
-        const still = Math.hypot(drone.x - sp.targetX, drone.y - sp.targetY, drone.z - sp.targetZ) < 0.05;
-        if (still && Math.hypot(drone.state[WX] ?? 0, drone.state[WY] ?? 0) < 0.05) return 'ok';
+        const still = hypot3(drone.x - sp.targetX, drone.y - sp.targetY, drone.z - sp.targetZ) < 0.05;
+        if (still && hypot2(drone.state[WX] ?? 0, drone.state[WY] ?? 0) < 0.05) return 'ok';
       }
       return ctx.timeS - startedS > TIMEOUT_S ? 'error Run timeout' : undefined;
     },

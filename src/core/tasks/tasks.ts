@@ -15,6 +15,7 @@ import { stillAirDragMps2 } from '../vehicle/model.ts';
 import { readValue } from './readings.ts';
 import { straightProfile, type ProfilePoint, type StraightProfile } from './trajectory.ts';
 import type { Task, TaskContext } from './task.ts';
+import { hypot2, hypot3 } from '../math/hypot.ts';
 
 /** Lowest height above the surface that a move may aim for, m. */
 const MIN_TARGET_HEIGHT_M = 0.1;
@@ -47,7 +48,7 @@ function flyTo(target: (drone: Drone) => [number, number, number], speedMps: num
         return 'error out of range: target is below the surface';
       const sp = drone.setpoint;
       const speed = speedMps ?? drone.speedMps;
-      const distance = Math.hypot(x - sp.targetX, y - sp.targetY, z - sp.targetZ);
+      const distance = hypot3(x - sp.targetX, y - sp.targetY, z - sp.targetZ);
       from[0] = sp.targetX;
       from[1] = sp.targetY;
       from[2] = sp.targetZ;
@@ -90,7 +91,7 @@ function flyTo(target: (drone: Drone) => [number, number, number], speedMps: num
         sp.feedForwardVelocityZ = speedMps * unit[2];
         // The profile's acceleration plus what holds its speed against still air (body drag and side thrust).
         const density = ctx.atmosphere.densityKgPerM3;
-        const level = Math.hypot(unit[0], unit[1]);
+        const level = hypot2(unit[0], unit[1]);
         const dragLevel =
           level > 0 ? stillAirDragMps2(drone.model, speedMps * level, density, true) / level : 0;
         const dragUp = stillAirDragMps2(drone.model, speedMps * Math.abs(unit[2]), density, false);
