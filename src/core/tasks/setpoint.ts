@@ -39,25 +39,116 @@ export interface CommandSetpoint {
   yawRateRadPerS: number;
 }
 
+/**
+ * The setpoint of one drone: its numbers in one Float64Array (`values`, in the order of the
+ * interface's fields), so the control period reads two cache lines instead of a boxed number per field
+ * (V8 keeps a double field of an object in a box of its own, allocated wherever the heap was when the
+ * field first held a fraction).
+ */
+class BlockSetpoint implements CommandSetpoint {
+  mode: 'position' | 'sticks' = 'position';
+  readonly values = new Float64Array(16);
+  get targetX(): number {
+    return this.values[0] ?? 0;
+  }
+  set targetX(v: number) {
+    this.values[0] = v;
+  }
+  get targetY(): number {
+    return this.values[1] ?? 0;
+  }
+  set targetY(v: number) {
+    this.values[1] = v;
+  }
+  get targetZ(): number {
+    return this.values[2] ?? 0;
+  }
+  set targetZ(v: number) {
+    this.values[2] = v;
+  }
+  get targetYawRad(): number {
+    return this.values[3] ?? 0;
+  }
+  set targetYawRad(v: number) {
+    this.values[3] = v;
+  }
+  get speedLimitMps(): number {
+    return this.values[4] ?? 0;
+  }
+  set speedLimitMps(v: number) {
+    this.values[4] = v;
+  }
+  get descentRateMps(): number {
+    return this.values[5] ?? 0;
+  }
+  set descentRateMps(v: number) {
+    this.values[5] = v;
+  }
+  get feedForwardVelocityX(): number {
+    return this.values[6] ?? 0;
+  }
+  set feedForwardVelocityX(v: number) {
+    this.values[6] = v;
+  }
+  get feedForwardVelocityY(): number {
+    return this.values[7] ?? 0;
+  }
+  set feedForwardVelocityY(v: number) {
+    this.values[7] = v;
+  }
+  get feedForwardVelocityZ(): number {
+    return this.values[8] ?? 0;
+  }
+  set feedForwardVelocityZ(v: number) {
+    this.values[8] = v;
+  }
+  get feedForwardAccelerationX(): number {
+    return this.values[9] ?? 0;
+  }
+  set feedForwardAccelerationX(v: number) {
+    this.values[9] = v;
+  }
+  get feedForwardAccelerationY(): number {
+    return this.values[10] ?? 0;
+  }
+  set feedForwardAccelerationY(v: number) {
+    this.values[10] = v;
+  }
+  get feedForwardAccelerationZ(): number {
+    return this.values[11] ?? 0;
+  }
+  set feedForwardAccelerationZ(v: number) {
+    this.values[11] = v;
+  }
+  get stickForwardMps(): number {
+    return this.values[12] ?? 0;
+  }
+  set stickForwardMps(v: number) {
+    this.values[12] = v;
+  }
+  get stickLeftMps(): number {
+    return this.values[13] ?? 0;
+  }
+  set stickLeftMps(v: number) {
+    this.values[13] = v;
+  }
+  get stickUpMps(): number {
+    return this.values[14] ?? 0;
+  }
+  set stickUpMps(v: number) {
+    this.values[14] = v;
+  }
+  get yawRateRadPerS(): number {
+    return this.values[15] ?? 0;
+  }
+  set yawRateRadPerS(v: number) {
+    this.values[15] = v;
+  }
+}
+
 /** A setpoint holding the origin, heading east, at 1 m/s (the drone overwrites it before flying). */
 export function createCommandSetpoint(): CommandSetpoint {
-  return {
-    mode: 'position',
-    targetX: 0,
-    targetY: 0,
-    targetZ: 0,
-    targetYawRad: 0,
-    speedLimitMps: 1,
-    descentRateMps: 0,
-    feedForwardVelocityX: 0,
-    feedForwardVelocityY: 0,
-    feedForwardVelocityZ: 0,
-    feedForwardAccelerationX: 0,
-    feedForwardAccelerationY: 0,
-    feedForwardAccelerationZ: 0,
-    stickForwardMps: 0,
-    stickLeftMps: 0,
-    stickUpMps: 0,
-    yawRateRadPerS: 0,
-  };
+  const sp = new BlockSetpoint();
+  sp.speedLimitMps = 1;
+  return sp;
 }
