@@ -117,13 +117,38 @@ export function loopScales(model: VehicleModel, controlPeriodS = REFERENCE_PERIO
   return { lift: ratio(0), roll: ratio(1), pitch: ratio(2), yaw: ratio(3) };
 }
 
-// The cascade's block (one Float64Array per controller): the loops' PIDs, then each loop's arguments
-// (`…_ARGS` layouts of the loop files) holding the constants it reads every period, the outputs of
-// one loop written where the next one reads them. A control period reads one object instead of one
-// per loop and gain, and passes no number as an argument (V8 boxes those in calls it does not inline).
+// The cascade's numbers. Each controller's block (`s`, one Float64Array) holds what is its own: the
+// loops' PIDs, its constants and the hover speed and feed-forward it remembers — a control period
+// reads one object instead of one per loop and gain. The loops' arguments and outputs (the `…_ARGS`
+// layouts of the loop files; one loop's outputs written where the next reads them) are scratch that
+// every cascade shares (`work`: an update runs to its end before another starts), so it stays in
+// the cache however many drones fly. No number is passed as an argument: V8 boxes (allocates) those
+// in calls it does not inline.
 const VELOCITY = 0;
 const RATES = VELOCITY + VELOCITY_LOOP_SIZE;
-const POSITION_ARGS = RATES + RATE_LOOP_SIZE;
+const KP_HORIZONTAL = RATES + RATE_LOOP_SIZE;
+const KP_VERTICAL = KP_HORIZONTAL + 1;
+const MAX_HORIZONTAL_SPEED = KP_HORIZONTAL + 2;
+const MAX_VERTICAL_SPEED = KP_HORIZONTAL + 3;
+const GRAVITY = KP_HORIZONTAL + 4;
+const MAX_ROTOR_SPEED = KP_HORIZONTAL + 5;
+const LIFT_SCALE = KP_HORIZONTAL + 6;
+const KP_TILT = KP_HORIZONTAL + 7;
+const KP_YAW = KP_HORIZONTAL + 8;
+const RATE_LIMIT = KP_HORIZONTAL + 9;
+const ROLL_SCALE = KP_HORIZONTAL + 10;
+const PITCH_SCALE = KP_HORIZONTAL + 11;
+const YAW_SCALE = KP_HORIZONTAL + 12;
+/** The angle loop's lag 1/K_P, s (see the feed-forward's lead in `update`). */
+const LAG_S = KP_HORIZONTAL + 13;
+/** The air density the hover speed below is for, kg/m³ (NaN: none yet). */
+const HOVER_DENSITY = KP_HORIZONTAL + 14;
+const HOVER = KP_HORIZONTAL + 15;
+/** The acceleration feed-forward of the last period, east and north, m/s² (for its rate of change). */
+const LAST_FEED_FORWARD = KP_HORIZONTAL + 16;
+const BLOCK_SIZE = LAST_FEED_FORWARD + 2;
+// The shared scratch.
+const POSITION_ARGS = 0;
 const DESIRED_VELOCITY = POSITION_ARGS + DV_ARGS;
 const VELOCITY_ARGS = DESIRED_VELOCITY + 3;
 const TILT = VELOCITY_ARGS + VL_ARGS;
@@ -131,14 +156,7 @@ const ATTITUDE_ARGS = TILT + 3;
 const RATE_ARGS = ATTITUDE_ARGS + DR_ARGS;
 const MIX_ARGS_AT = RATE_ARGS + RL_ARGS;
 const EULER = MIX_ARGS_AT + MIX_ARGS;
-/** The angle loop's lag 1/K_P, s (`leadCompensated`). */
-const LAG_S = EULER + 3;
-/** The air density the hover speed below is for, kg/m³ (NaN: none yet). */
-const HOVER_DENSITY = LAG_S + 1;
-const HOVER = LAG_S + 2;
-/** The acceleration feed-forward of the last period, east and north, m/s² (for its rate of change). */
-const LAST_FEED_FORWARD = LAG_S + 3;
-const BLOCK_SIZE = LAST_FEED_FORWARD + 2;
+const work = new Float64Array(EULER + 3);
 
 /**
  * The paper's Table 4 cascade as a `Controller` (kinds `paper-table4` and, with other gains,
@@ -165,20 +183,19 @@ export class CascadeController implements Controller {
     );
     initRateLoop(s, RATES, gains.tiltRate, gains.yawRate, model.maxRotorSpeedRadPerS);
     const scales = loopScales(model);
-    s[POSITION_ARGS + DV_KP_HORIZONTAL] = gains.horizontalPosition.kp;
-    s[POSITION_ARGS + DV_KP_VERTICAL] = gains.verticalPosition.kp;
-    s[POSITION_ARGS + DV_MAX_HORIZONTAL] = model.airframe.maxHorizontalSpeedMps;
-    s[POSITION_ARGS + DV_MAX_VERTICAL] = model.airframe.maxVerticalSpeedMps;
-    s[VELOCITY_ARGS + VL_GRAVITY] = model.gravityMps2;
-    s[VELOCITY_ARGS + VL_MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
-    s[VELOCITY_ARGS + VL_LIFT_SCALE] = scales.lift;
-    s[ATTITUDE_ARGS + DR_KP_TILT] = gains.tiltAngle.kp;
-    s[ATTITUDE_ARGS + DR_KP_YAW] = gains.yawAngle.kp;
-    s[RATE_ARGS + RL_LIMIT] = rateLimitRadPerS(model.maxRotorSpeedRadPerS);
-    s[RATE_ARGS + RL_ROLL_SCALE] = scales.roll;
-    s[RATE_ARGS + RL_PITCH_SCALE] = scales.pitch;
-    s[RATE_ARGS + RL_YAW_SCALE] = scales.yaw;
-    s[MIX_ARGS_AT + MIX_MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
+    s[KP_HORIZONTAL] = gains.horizontalPosition.kp;
+    s[KP_VERTICAL] = gains.verticalPosition.kp;
+    s[MAX_HORIZONTAL_SPEED] = model.airframe.maxHorizontalSpeedMps;
+    s[MAX_VERTICAL_SPEED] = model.airframe.maxVerticalSpeedMps;
+    s[GRAVITY] = model.gravityMps2;
+    s[MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
+    s[LIFT_SCALE] = scales.lift;
+    s[KP_TILT] = gains.tiltAngle.kp;
+    s[KP_YAW] = gains.yawAngle.kp;
+    s[RATE_LIMIT] = rateLimitRadPerS(model.maxRotorSpeedRadPerS);
+    s[ROLL_SCALE] = scales.roll;
+    s[PITCH_SCALE] = scales.pitch;
+    s[YAW_SCALE] = scales.yaw;
     s[LAG_S] = 1 / gains.tiltAngle.kp;
     s[HOVER_DENSITY] = Number.NaN;
     this.frame = model.airframe.frame;
@@ -195,24 +212,30 @@ export class CascadeController implements Controller {
   /** One control period: writes the four rotor speed commands (rad/s). */
   update(input: ControllerInput, out: ControllerOutput): void {
     const s = this.s;
+    const w = work;
     const state = input.state;
     const sp = input.setpoint;
-    eulerFromQuaternionInto(state.attitudeWxyz, 0, s, EULER);
+    eulerFromQuaternionInto(state.attitudeWxyz, 0, w, EULER);
     const heading = state.headingUnwrappedRad;
-    s[POSITION_ARGS + DV_HEADING] = heading;
-    desiredVelocityFrom(s, POSITION_ARGS, sp, state.positionWorldM, s, DESIRED_VELOCITY);
+    w[POSITION_ARGS + DV_KP_HORIZONTAL] = s[KP_HORIZONTAL] ?? 0;
+    w[POSITION_ARGS + DV_KP_VERTICAL] = s[KP_VERTICAL] ?? 0;
+    w[POSITION_ARGS + DV_MAX_HORIZONTAL] = s[MAX_HORIZONTAL_SPEED] ?? 0;
+    w[POSITION_ARGS + DV_MAX_VERTICAL] = s[MAX_VERTICAL_SPEED] ?? 0;
+    w[POSITION_ARGS + DV_HEADING] = heading;
+    desiredVelocityFrom(w, POSITION_ARGS, sp, state.positionWorldM, w, DESIRED_VELOCITY);
     const feedForward = sp.mode === 'position';
     const accel = sp.accelerationFeedForwardWorldMps2;
+    const gravity = s[GRAVITY] ?? 0;
     // A vertical acceleration feed-forward a_z asks for thrust m·(g + a_z): the hover speed × √(1 + a_z/g)
     // (thrust ∝ ω², paper eq. 4); 1 × hover exactly when there is none (then skipped: the same bits).
-    const climbRatio = (feedForward ? (accel[2] ?? 0) : 0) / (s[VELOCITY_ARGS + VL_GRAVITY] ?? 0);
+    const climbRatio = (feedForward ? (accel[2] ?? 0) : 0) / gravity;
     const density = input.airDensityKgPerM3;
     if (density !== s[HOVER_DENSITY]) {
       s[HOVER_DENSITY] = density;
       s[HOVER] = hoverRotorSpeedRadPerS(this.model, density);
     }
     const hoverInAir = s[HOVER] ?? 0;
-    s[VELOCITY_ARGS + VL_HOVER] =
+    w[VELOCITY_ARGS + VL_HOVER] =
       climbRatio === 0 ? hoverInAir : hoverInAir * Math.sqrt(Math.max(0, 1 + climbRatio));
     // The acceleration feed-forward passed through the inverse of the angle loop's lag: the angle loop
     // (K_P of Table 4's tilt angle, 1/s) makes the tilt follow its demand as a first-order lag of
@@ -224,25 +247,35 @@ export class CascadeController implements Controller {
     const east = feedForward ? (accel[0] ?? 0) : 0;
     const lastEast = s[LAST_FEED_FORWARD] ?? 0;
     s[LAST_FEED_FORWARD] = east;
-    s[VELOCITY_ARGS + VL_FEED_FORWARD_X] = east + (lagS * (east - lastEast)) / periodS;
+    w[VELOCITY_ARGS + VL_FEED_FORWARD_X] = east + (lagS * (east - lastEast)) / periodS;
     const north = feedForward ? (accel[1] ?? 0) : 0;
     const lastNorth = s[LAST_FEED_FORWARD + 1] ?? 0;
     s[LAST_FEED_FORWARD + 1] = north;
-    s[VELOCITY_ARGS + VL_FEED_FORWARD_Y] = north + (lagS * (north - lastNorth)) / periodS;
-    s[VELOCITY_ARGS + VL_YAW] = s[EULER + EULER_YAW] ?? 0;
-    velocityLoop(s, VELOCITY, s, DESIRED_VELOCITY, state.velocityWorldMps, s, VELOCITY_ARGS, s, TILT);
-    s[ATTITUDE_ARGS + DR_ROLL_DESIRED] = s[TILT + TILT_ROLL] ?? 0;
-    s[ATTITUDE_ARGS + DR_PITCH_DESIRED] = s[TILT + TILT_PITCH] ?? 0;
-    s[ATTITUDE_ARGS + DR_ROLL] = s[EULER + EULER_ROLL] ?? 0;
-    s[ATTITUDE_ARGS + DR_PITCH] = s[EULER + EULER_PITCH] ?? 0;
-    s[ATTITUDE_ARGS + DR_YAW_TARGET] = sp.yawRad;
-    s[ATTITUDE_ARGS + DR_HEADING] = heading;
-    s[ATTITUDE_ARGS + DR_YAW_RATE] = feedForward ? 0 : sp.yawRateRadPerS;
+    w[VELOCITY_ARGS + VL_FEED_FORWARD_Y] = north + (lagS * (north - lastNorth)) / periodS;
+    w[VELOCITY_ARGS + VL_YAW] = w[EULER + EULER_YAW] ?? 0;
+    w[VELOCITY_ARGS + VL_GRAVITY] = gravity;
+    w[VELOCITY_ARGS + VL_MAX_ROTOR_SPEED] = s[MAX_ROTOR_SPEED] ?? 0;
+    w[VELOCITY_ARGS + VL_LIFT_SCALE] = s[LIFT_SCALE] ?? 0;
+    velocityLoop(s, VELOCITY, w, DESIRED_VELOCITY, state.velocityWorldMps, w, VELOCITY_ARGS, w, TILT);
+    w[ATTITUDE_ARGS + DR_KP_TILT] = s[KP_TILT] ?? 0;
+    w[ATTITUDE_ARGS + DR_KP_YAW] = s[KP_YAW] ?? 0;
+    w[ATTITUDE_ARGS + DR_ROLL_DESIRED] = w[TILT + TILT_ROLL] ?? 0;
+    w[ATTITUDE_ARGS + DR_PITCH_DESIRED] = w[TILT + TILT_PITCH] ?? 0;
+    w[ATTITUDE_ARGS + DR_ROLL] = w[EULER + EULER_ROLL] ?? 0;
+    w[ATTITUDE_ARGS + DR_PITCH] = w[EULER + EULER_PITCH] ?? 0;
+    w[ATTITUDE_ARGS + DR_YAW_TARGET] = sp.yawRad;
+    w[ATTITUDE_ARGS + DR_HEADING] = heading;
+    w[ATTITUDE_ARGS + DR_YAW_RATE] = feedForward ? 0 : sp.yawRateRadPerS;
     // The desired rates land where the rate loop reads them, its offsets where the mixer reads them.
-    desiredRatesFrom(s, ATTITUDE_ARGS, s, RATE_ARGS + RL_ROLL);
-    rateLoop(s, RATES, s, RATE_ARGS, state.bodyRatesRadPerS, s, MIX_ARGS_AT + MIX_ROLL);
-    s[MIX_ARGS_AT + MIX_LIFT] = s[TILT + TILT_LIFT] ?? 0;
-    mixRotorSpeedsFrom(this.frame, s, MIX_ARGS_AT, out.rotorSpeedsRadPerS);
+    desiredRatesFrom(w, ATTITUDE_ARGS, w, RATE_ARGS + RL_ROLL);
+    w[RATE_ARGS + RL_LIMIT] = s[RATE_LIMIT] ?? 0;
+    w[RATE_ARGS + RL_ROLL_SCALE] = s[ROLL_SCALE] ?? 0;
+    w[RATE_ARGS + RL_PITCH_SCALE] = s[PITCH_SCALE] ?? 0;
+    w[RATE_ARGS + RL_YAW_SCALE] = s[YAW_SCALE] ?? 0;
+    rateLoop(s, RATES, w, RATE_ARGS, state.bodyRatesRadPerS, w, MIX_ARGS_AT + MIX_ROLL);
+    w[MIX_ARGS_AT + MIX_LIFT] = w[TILT + TILT_LIFT] ?? 0;
+    w[MIX_ARGS_AT + MIX_MAX_ROTOR_SPEED] = s[MAX_ROTOR_SPEED] ?? 0;
+    mixRotorSpeedsFrom(this.frame, w, MIX_ARGS_AT, out.rotorSpeedsRadPerS);
     out.kind = 'rotorSpeeds';
   }
 }
