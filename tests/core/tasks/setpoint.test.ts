@@ -1,0 +1,42 @@
+/** tasks/setpoint.ts: the command setpoint's fields, each its own number in the block behind them. */
+import { describe, expect, it } from 'vitest';
+import { createCommandSetpoint, type CommandSetpoint } from '../../../src/core/tasks/setpoint.ts';
+
+type NumberField = Exclude<keyof CommandSetpoint, 'mode'>;
+const FIELDS: readonly NumberField[] = [
+  'targetX',
+  'targetY',
+  'targetZ',
+  'targetYawRad',
+  'speedLimitMps',
+  'descentRateMps',
+  'feedForwardVelocityX',
+  'feedForwardVelocityY',
+  'feedForwardVelocityZ',
+  'feedForwardAccelerationX',
+  'feedForwardAccelerationY',
+  'feedForwardAccelerationZ',
+  'stickForwardMps',
+  'stickLeftMps',
+  'stickUpMps',
+  'yawRateRadPerS',
+];
+
+describe('command setpoint', () => {
+  it('starts holding the origin at 1 m/s in position mode', () => {
+    const sp = createCommandSetpoint();
+    expect(sp.mode).toBe('position');
+    for (const f of FIELDS) expect(sp[f]).toBe(f === 'speedLimitMps' ? 1 : 0);
+  });
+
+  it('keeps every field apart, to the bit (−0, fractions, infinities)', () => {
+    const sp = createCommandSetpoint();
+    const values = FIELDS.map((_, i) => (i === 3 ? -0 : i === 7 ? Infinity : (i + 1) * 0.1 - 1e-17 * i));
+    FIELDS.forEach((f, i) => (sp[f] = values[i] ?? 0));
+    FIELDS.forEach((f, i) => expect(Object.is(sp[f], values[i])).toBe(true));
+    sp.mode = 'sticks';
+    expect(sp.mode).toBe('sticks');
+    const other = createCommandSetpoint();
+    for (const f of FIELDS) expect(other[f]).toBe(f === 'speedLimitMps' ? 1 : 0);
+  });
+});
