@@ -7,20 +7,69 @@
  *   then the mixer (eqs. 29–32).
  * Split as PX4 splits its controllers, one small unit per loop: positionControl.ts (position →
  * velocity), velocityControl.ts (velocity → tilt and lift), attitudeControl.ts (attitude → rates),
- * rateControl.ts (rates → rotor-speed offsets) and mixer.ts; this file wires them.
+ * rateControl.ts (rates → rotor-speed offsets) and mixer.ts; this file wires them, keeping every
+ * loop's numbers in one Float64Array per controller (the loops' `…Into`/`…Loop` functions work on it).
  * Units follow docs/control.md. For airframes other than Table 2 the outputs are rescaled so each loop
  * keeps the bandwidth Table 4 gives the Table 2 airframe (see `loopScales`).
  */
-import { eulerFromQuaternion, type EulerZyx } from '../math/quaternion.ts';
-import { APC_450_AIRFRAME, REFERENCE_DENSITY_KG_PER_M3 } from '../vehicle/airframe.ts';
+import { EULER_PITCH, EULER_ROLL, EULER_YAW, eulerFromQuaternionInto } from '../math/quaternion.ts';
+import { APC_450_AIRFRAME, REFERENCE_DENSITY_KG_PER_M3, type FrameLayout } from '../vehicle/airframe.ts';
 import { buildVehicleModel, hoverRotorSpeedRadPerS, type VehicleModel } from '../vehicle/model.ts';
-import { desiredRates, type DesiredRatesDegPerS } from './attitudeControl.ts';
+import {
+  DR_ARGS,
+  DR_HEADING,
+  DR_KP_TILT,
+  DR_KP_YAW,
+  DR_PITCH,
+  DR_PITCH_DESIRED,
+  DR_ROLL,
+  DR_ROLL_DESIRED,
+  DR_YAW_RATE,
+  DR_YAW_TARGET,
+  desiredRatesFrom,
+} from './attitudeControl.ts';
 import type { Controller, ControllerInput, ControllerOutput } from './controller.ts';
 import { TABLE_4_GAINS, type CascadeGains } from './gains.ts';
-import { mixRotorSpeeds } from './mixer.ts';
-import { desiredVelocity } from './positionControl.ts';
-import { RateControl, type RotorOffsetsRadPerS } from './rateControl.ts';
-import { VelocityControl, type TiltAndLift } from './velocityControl.ts';
+import { MIX_ARGS, MIX_LIFT, MIX_MAX_ROTOR_SPEED, MIX_ROLL, mixRotorSpeedsFrom } from './mixer.ts';
+import {
+  DV_ARGS,
+  DV_HEADING,
+  DV_KP_HORIZONTAL,
+  DV_KP_VERTICAL,
+  DV_MAX_HORIZONTAL,
+  DV_MAX_VERTICAL,
+  desiredVelocityFrom,
+} from './positionControl.ts';
+import {
+  initRateLoop,
+  RATE_LOOP_SIZE,
+  rateLimitRadPerS,
+  rateLoop,
+  resetRateLoop,
+  RL_ARGS,
+  RL_LIMIT,
+  RL_PITCH_SCALE,
+  RL_ROLL,
+  RL_ROLL_SCALE,
+  RL_YAW_SCALE,
+} from './rateControl.ts';
+import {
+  initVelocityLoop,
+  resetVelocityLoop,
+  TILT_LIFT,
+  TILT_PITCH,
+  TILT_ROLL,
+  VELOCITY_LOOP_SIZE,
+  VL_ARGS,
+  VL_FEED_FORWARD_X,
+  VL_FEED_FORWARD_Y,
+  VL_GRAVITY,
+  VL_HOVER,
+  VL_LIFT_SCALE,
+  VL_MAX_ROTOR_SPEED,
+  VL_YAW,
+  velocityLoop,
+} from './velocityControl.ts';
 
 /** Output multipliers that map Table 4 (tuned on Table 2 at ρ0) onto another airframe. */
 export interface LoopScales {
@@ -68,114 +117,165 @@ export function loopScales(model: VehicleModel, controlPeriodS = REFERENCE_PERIO
   return { lift: ratio(0), roll: ratio(1), pitch: ratio(2), yaw: ratio(3) };
 }
 
+// The cascade's numbers. Each controller's block (`s`, one Float64Array) holds what is its own: the
+// loops' PIDs, its constants and the hover speed and feed-forward it remembers — a control period
+// reads one object instead of one per loop and gain. The loops' arguments and outputs (the `…_ARGS`
+// layouts of the loop files; one loop's outputs written where the next reads them) are scratch that
+// every cascade shares (`work`: an update runs to its end before another starts), so it stays in
+// the cache however many drones fly. No number is passed as an argument: V8 boxes (allocates) those
+// in calls it does not inline.
+const VELOCITY = 0;
+const RATES = VELOCITY + VELOCITY_LOOP_SIZE;
+const KP_HORIZONTAL = RATES + RATE_LOOP_SIZE;
+const KP_VERTICAL = KP_HORIZONTAL + 1;
+const MAX_HORIZONTAL_SPEED = KP_HORIZONTAL + 2;
+const MAX_VERTICAL_SPEED = KP_HORIZONTAL + 3;
+const GRAVITY = KP_HORIZONTAL + 4;
+const MAX_ROTOR_SPEED = KP_HORIZONTAL + 5;
+const LIFT_SCALE = KP_HORIZONTAL + 6;
+const KP_TILT = KP_HORIZONTAL + 7;
+const KP_YAW = KP_HORIZONTAL + 8;
+const RATE_LIMIT = KP_HORIZONTAL + 9;
+const ROLL_SCALE = KP_HORIZONTAL + 10;
+const PITCH_SCALE = KP_HORIZONTAL + 11;
+const YAW_SCALE = KP_HORIZONTAL + 12;
+/** The angle loop's lag 1/K_P, s (see the feed-forward's lead in `update`). */
+const LAG_S = KP_HORIZONTAL + 13;
+/** The air density the hover speed below is for, kg/m³ (NaN: none yet). */
+const HOVER_DENSITY = KP_HORIZONTAL + 14;
+const HOVER = KP_HORIZONTAL + 15;
+/** The acceleration feed-forward of the last period, east and north, m/s² (for its rate of change). */
+const LAST_FEED_FORWARD = KP_HORIZONTAL + 16;
+const BLOCK_SIZE = LAST_FEED_FORWARD + 2;
+// The shared scratch.
+const POSITION_ARGS = 0;
+const DESIRED_VELOCITY = POSITION_ARGS + DV_ARGS;
+const VELOCITY_ARGS = DESIRED_VELOCITY + 3;
+const TILT = VELOCITY_ARGS + VL_ARGS;
+const ATTITUDE_ARGS = TILT + 3;
+const RATE_ARGS = ATTITUDE_ARGS + DR_ARGS;
+const MIX_ARGS_AT = RATE_ARGS + RL_ARGS;
+const EULER = MIX_ARGS_AT + MIX_ARGS;
+const work = new Float64Array(EULER + 3);
+
 /**
  * The paper's Table 4 cascade as a `Controller` (kinds `paper-table4` and, with other gains,
  * `cascade-tuned`; see the module comment): every control period `update` reads the state (world ENU
  * position m and velocity m/s, attitude body FLU → world ENU, body rates rad/s) and the setpoint, and
  * writes the four rotor speed commands, rad/s. Angles and rates inside the attitude loops are in
- * degrees and deg/s, as Table 4's gains are.
+ * degrees and deg/s, as Table 4's gains are. Nothing is allocated per period.
  */
 export class CascadeController implements Controller {
-  private readonly velocity: VelocityControl;
-  private readonly rates: RateControl;
-  private readonly scales: LoopScales;
-  private readonly euler: EulerZyx = { roll: 0, pitch: 0, yaw: 0 };
-  private readonly desiredVelocityWorldMps = new Float64Array(3);
-  private readonly tiltAndLift: TiltAndLift = { pitchDeg: 0, rollDeg: 0, liftRadPerS: 0 };
-  private readonly desiredRatesDeg: DesiredRatesDegPerS = { rollDegPerS: 0, pitchDegPerS: 0, yawDegPerS: 0 };
-  private readonly offsets: RotorOffsetsRadPerS = { rollRadPerS: 0, pitchRadPerS: 0, yawRadPerS: 0 };
-  /** The acceleration feed-forward of the last period, world ENU, m/s² (for its rate of change). */
-  private readonly lastFeedForwardMps2 = new Float64Array(2);
+  private readonly s = new Float64Array(BLOCK_SIZE);
+  private readonly frame: FrameLayout;
 
   constructor(
     private readonly model: VehicleModel,
-    private readonly gains: CascadeGains = TABLE_4_GAINS,
+    gains: CascadeGains = TABLE_4_GAINS,
   ) {
-    this.velocity = new VelocityControl(
+    const s = this.s;
+    initVelocityLoop(
+      s,
+      VELOCITY,
       gains.horizontalVelocity,
       gains.verticalVelocity,
       gains.horizontalVelocityIntegralBandMps,
     );
-    this.rates = new RateControl(gains.tiltRate, gains.yawRate, model.maxRotorSpeedRadPerS);
-    this.scales = loopScales(model);
+    initRateLoop(s, RATES, gains.tiltRate, gains.yawRate, model.maxRotorSpeedRadPerS);
+    const scales = loopScales(model);
+    s[KP_HORIZONTAL] = gains.horizontalPosition.kp;
+    s[KP_VERTICAL] = gains.verticalPosition.kp;
+    s[MAX_HORIZONTAL_SPEED] = model.airframe.maxHorizontalSpeedMps;
+    s[MAX_VERTICAL_SPEED] = model.airframe.maxVerticalSpeedMps;
+    s[GRAVITY] = model.gravityMps2;
+    s[MAX_ROTOR_SPEED] = model.maxRotorSpeedRadPerS;
+    s[LIFT_SCALE] = scales.lift;
+    s[KP_TILT] = gains.tiltAngle.kp;
+    s[KP_YAW] = gains.yawAngle.kp;
+    s[RATE_LIMIT] = rateLimitRadPerS(model.maxRotorSpeedRadPerS);
+    s[ROLL_SCALE] = scales.roll;
+    s[PITCH_SCALE] = scales.pitch;
+    s[YAW_SCALE] = scales.yaw;
+    s[LAG_S] = 1 / gains.tiltAngle.kp;
+    s[HOVER_DENSITY] = Number.NaN;
+    this.frame = model.airframe.frame;
   }
 
   /** Clears every integrator (the drone left the ground). */
   reset(): void {
-    this.velocity.reset();
-    this.rates.reset();
-    this.lastFeedForwardMps2.fill(0);
-  }
-
-  /**
-   * The acceleration feed-forward passed through the inverse of the angle loop's lag: the angle loop
-   * (K_P of Table 4's tilt angle, 1/s) makes the tilt follow its demand as a first-order lag of
-   * τ = 1/K_P (0.6 s for Table 4), so demanding a + τ·da/dt makes the tilt — and the acceleration —
-   * follow a itself. Zero when there is no feed-forward (the paper's step moves), so those fly as
-   * before bit for bit. World ENU, m/s²; `axis` 0 east, 1 north.
-   */
-  private leadCompensated(axis: 0 | 1, accelerationMps2: number, periodS: number): number {
-    const last = this.lastFeedForwardMps2[axis] ?? 0;
-    this.lastFeedForwardMps2[axis] = accelerationMps2;
-    const lagS = 1 / this.gains.tiltAngle.kp;
-    return accelerationMps2 + (lagS * (accelerationMps2 - last)) / periodS;
+    resetVelocityLoop(this.s, VELOCITY);
+    resetRateLoop(this.s, RATES);
+    this.s[LAST_FEED_FORWARD] = 0;
+    this.s[LAST_FEED_FORWARD + 1] = 0;
   }
 
   /** One control period: writes the four rotor speed commands (rad/s). */
   update(input: ControllerInput, out: ControllerOutput): void {
-    const g = this.gains;
-    const m = this.model;
-    const { state, setpoint: sp } = input;
-    const e = eulerFromQuaternion(state.attitudeWxyz, 0, this.euler);
+    const s = this.s;
+    const w = work;
+    const state = input.state;
+    const sp = input.setpoint;
+    eulerFromQuaternionInto(state.attitudeWxyz, 0, w, EULER);
     const heading = state.headingUnwrappedRad;
-    const position = { horizontalPerS: g.horizontalPosition.kp, verticalPerS: g.verticalPosition.kp };
-    const vd = this.desiredVelocityWorldMps;
-    desiredVelocity(position, sp, state.positionWorldM, heading, m.airframe, vd);
+    w[POSITION_ARGS + DV_KP_HORIZONTAL] = s[KP_HORIZONTAL] ?? 0;
+    w[POSITION_ARGS + DV_KP_VERTICAL] = s[KP_VERTICAL] ?? 0;
+    w[POSITION_ARGS + DV_MAX_HORIZONTAL] = s[MAX_HORIZONTAL_SPEED] ?? 0;
+    w[POSITION_ARGS + DV_MAX_VERTICAL] = s[MAX_VERTICAL_SPEED] ?? 0;
+    w[POSITION_ARGS + DV_HEADING] = heading;
+    desiredVelocityFrom(w, POSITION_ARGS, sp, state.positionWorldM, w, DESIRED_VELOCITY);
     const feedForward = sp.mode === 'position';
     const accel = sp.accelerationFeedForwardWorldMps2;
+    const gravity = s[GRAVITY] ?? 0;
     // A vertical acceleration feed-forward a_z asks for thrust m·(g + a_z): the hover speed × √(1 + a_z/g)
-    // (thrust ∝ ω², paper eq. 4); 1 × hover exactly when there is none.
-    const climbAccel = feedForward ? (accel[2] ?? 0) : 0;
-    const hover =
-      hoverRotorSpeedRadPerS(m, input.airDensityKgPerM3) *
-      Math.sqrt(Math.max(0, 1 + climbAccel / m.gravityMps2));
-    const wMax = m.maxRotorSpeedRadPerS;
-    const accelEast = this.leadCompensated(0, feedForward ? (accel[0] ?? 0) : 0, input.periodS);
-    const accelNorth = this.leadCompensated(1, feedForward ? (accel[1] ?? 0) : 0, input.periodS);
-    const tilt = this.velocity.update(
-      vd,
-      state.velocityWorldMps,
-      accelEast,
-      accelNorth,
-      e.yaw,
-      m.gravityMps2,
-      hover,
-      wMax,
-      this.scales.lift,
-      this.tiltAndLift,
-    );
-    const angles = { tiltPerS: g.tiltAngle.kp, yawPerS: g.yawAngle.kp };
-    const rates = desiredRates(
-      angles,
-      tilt.rollDeg,
-      tilt.pitchDeg,
-      e.roll,
-      e.pitch,
-      sp.yawRad,
-      heading,
-      feedForward ? undefined : sp.yawRateRadPerS,
-      this.desiredRatesDeg,
-    );
-    const o = this.rates.update(rates, state.bodyRatesRadPerS, this.scales, this.offsets);
-    mixRotorSpeeds(
-      m.airframe.frame,
-      tilt.liftRadPerS,
-      o.rollRadPerS,
-      o.pitchRadPerS,
-      o.yawRadPerS,
-      wMax,
-      out.rotorSpeedsRadPerS,
-    );
+    // (thrust ∝ ω², paper eq. 4); 1 × hover exactly when there is none (then skipped: the same bits).
+    const climbRatio = (feedForward ? (accel[2] ?? 0) : 0) / gravity;
+    const density = input.airDensityKgPerM3;
+    if (density !== s[HOVER_DENSITY]) {
+      s[HOVER_DENSITY] = density;
+      s[HOVER] = hoverRotorSpeedRadPerS(this.model, density);
+    }
+    const hoverInAir = s[HOVER] ?? 0;
+    w[VELOCITY_ARGS + VL_HOVER] =
+      climbRatio === 0 ? hoverInAir : hoverInAir * Math.sqrt(Math.max(0, 1 + climbRatio));
+    // The acceleration feed-forward passed through the inverse of the angle loop's lag: the angle loop
+    // (K_P of Table 4's tilt angle, 1/s) makes the tilt follow its demand as a first-order lag of
+    // τ = 1/K_P (0.6 s for Table 4), so demanding a + τ·da/dt makes the tilt — and the acceleration —
+    // follow a itself. Zero when there is no feed-forward (the paper's step moves), so those fly as
+    // before bit for bit. World ENU, m/s².
+    const lagS = s[LAG_S] ?? 0;
+    const periodS = input.periodS;
+    const east = feedForward ? (accel[0] ?? 0) : 0;
+    const lastEast = s[LAST_FEED_FORWARD] ?? 0;
+    s[LAST_FEED_FORWARD] = east;
+    w[VELOCITY_ARGS + VL_FEED_FORWARD_X] = east + (lagS * (east - lastEast)) / periodS;
+    const north = feedForward ? (accel[1] ?? 0) : 0;
+    const lastNorth = s[LAST_FEED_FORWARD + 1] ?? 0;
+    s[LAST_FEED_FORWARD + 1] = north;
+    w[VELOCITY_ARGS + VL_FEED_FORWARD_Y] = north + (lagS * (north - lastNorth)) / periodS;
+    w[VELOCITY_ARGS + VL_YAW] = w[EULER + EULER_YAW] ?? 0;
+    w[VELOCITY_ARGS + VL_GRAVITY] = gravity;
+    w[VELOCITY_ARGS + VL_MAX_ROTOR_SPEED] = s[MAX_ROTOR_SPEED] ?? 0;
+    w[VELOCITY_ARGS + VL_LIFT_SCALE] = s[LIFT_SCALE] ?? 0;
+    velocityLoop(s, VELOCITY, w, DESIRED_VELOCITY, state.velocityWorldMps, w, VELOCITY_ARGS, w, TILT);
+    w[ATTITUDE_ARGS + DR_KP_TILT] = s[KP_TILT] ?? 0;
+    w[ATTITUDE_ARGS + DR_KP_YAW] = s[KP_YAW] ?? 0;
+    w[ATTITUDE_ARGS + DR_ROLL_DESIRED] = w[TILT + TILT_ROLL] ?? 0;
+    w[ATTITUDE_ARGS + DR_PITCH_DESIRED] = w[TILT + TILT_PITCH] ?? 0;
+    w[ATTITUDE_ARGS + DR_ROLL] = w[EULER + EULER_ROLL] ?? 0;
+    w[ATTITUDE_ARGS + DR_PITCH] = w[EULER + EULER_PITCH] ?? 0;
+    w[ATTITUDE_ARGS + DR_YAW_TARGET] = sp.yawRad;
+    w[ATTITUDE_ARGS + DR_HEADING] = heading;
+    w[ATTITUDE_ARGS + DR_YAW_RATE] = feedForward ? 0 : sp.yawRateRadPerS;
+    // The desired rates land where the rate loop reads them, its offsets where the mixer reads them.
+    desiredRatesFrom(w, ATTITUDE_ARGS, w, RATE_ARGS + RL_ROLL);
+    w[RATE_ARGS + RL_LIMIT] = s[RATE_LIMIT] ?? 0;
+    w[RATE_ARGS + RL_ROLL_SCALE] = s[ROLL_SCALE] ?? 0;
+    w[RATE_ARGS + RL_PITCH_SCALE] = s[PITCH_SCALE] ?? 0;
+    w[RATE_ARGS + RL_YAW_SCALE] = s[YAW_SCALE] ?? 0;
+    rateLoop(s, RATES, w, RATE_ARGS, state.bodyRatesRadPerS, w, MIX_ARGS_AT + MIX_ROLL);
+    w[MIX_ARGS_AT + MIX_LIFT] = w[TILT + TILT_LIFT] ?? 0;
+    w[MIX_ARGS_AT + MIX_MAX_ROTOR_SPEED] = s[MAX_ROTOR_SPEED] ?? 0;
+    mixRotorSpeedsFrom(this.frame, w, MIX_ARGS_AT, out.rotorSpeedsRadPerS);
     out.kind = 'rotorSpeeds';
   }
 }

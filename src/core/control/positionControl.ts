@@ -6,6 +6,7 @@
  * the position it had when centred. World ENU, m and m/s.
  */
 import { clamp } from '../math/angles.ts';
+import { hypot2 } from '../math/hypot.ts';
 import type { Airframe } from '../vehicle/airframe.ts';
 import type { ControllerSetpoint } from './controller.ts';
 
@@ -27,6 +28,39 @@ export function desiredVelocity(
   airframe: Airframe,
   out: Float64Array,
 ): void {
+  const args = scratch;
+  args[DV_KP_HORIZONTAL] = gains.horizontalPerS;
+  args[DV_KP_VERTICAL] = gains.verticalPerS;
+  args[DV_MAX_HORIZONTAL] = airframe.maxHorizontalSpeedMps;
+  args[DV_MAX_VERTICAL] = airframe.maxVerticalSpeedMps;
+  args[DV_HEADING] = headingRad;
+  desiredVelocityFrom(args, 0, sp, positionWorldM, out, 0);
+}
+
+/**
+ * Where `desiredVelocityFrom` reads its numbers in `args`: the gains (1/s), the airframe's speed
+ * limits (m/s) and the unwrapped heading (rad).
+ */
+export const DV_KP_HORIZONTAL = 0;
+export const DV_KP_VERTICAL = 1;
+export const DV_MAX_HORIZONTAL = 2;
+export const DV_MAX_VERTICAL = 3;
+export const DV_HEADING = 4;
+export const DV_ARGS = 5;
+const scratch = new Float64Array(DV_ARGS);
+
+/** `desiredVelocity` with its numbers at `args[a + DV_…]`, writing `out[o … o + 2]`. */
+export function desiredVelocityFrom(
+  args: Float64Array,
+  a: number,
+  sp: ControllerSetpoint,
+  positionWorldM: ArrayLike<number>,
+  out: Float64Array,
+  o: number,
+): void {
+  const horizontalPerS = args[a + DV_KP_HORIZONTAL] ?? 0;
+  const verticalPerS = args[a + DV_KP_VERTICAL] ?? 0;
+  const headingRad = args[a + DV_HEADING] ?? 0;
   const x = positionWorldM[0] ?? 0;
   const y = positionWorldM[1] ?? 0;
   const z = positionWorldM[2] ?? 0;
@@ -36,31 +70,31 @@ export function desiredVelocity(
   let vdz: number;
   if (sp.mode === 'position') {
     const ff = sp.velocityFeedForwardWorldMps;
-    vdx = gains.horizontalPerS * ((target[0] ?? 0) - x) + (ff[0] ?? 0);
-    vdy = gains.horizontalPerS * ((target[1] ?? 0) - y) + (ff[1] ?? 0);
-    vdz =
-      sp.descentRateMps > 0 ? -sp.descentRateMps : gains.verticalPerS * ((target[2] ?? 0) - z) + (ff[2] ?? 0); // paper eq. 24
+    vdx = horizontalPerS * ((target[0] ?? 0) - x) + (ff[0] ?? 0);
+    vdy = horizontalPerS * ((target[1] ?? 0) - y) + (ff[1] ?? 0);
+    vdz = sp.descentRateMps > 0 ? -sp.descentRateMps : verticalPerS * ((target[2] ?? 0) - z) + (ff[2] ?? 0); // paper eq. 24
   } else {
     const stick = sp.stickVelocityHeadingMps;
     const forward = stick[0] ?? 0;
     const left = stick[1] ?? 0;
     const up = stick[2] ?? 0;
     if (forward === 0 && left === 0) {
-      vdx = gains.horizontalPerS * ((target[0] ?? 0) - x);
-      vdy = gains.horizontalPerS * ((target[1] ?? 0) - y);
+      vdx = horizontalPerS * ((target[0] ?? 0) - x);
+      vdy = horizontalPerS * ((target[1] ?? 0) - y);
     } else {
       vdx = Math.cos(headingRad) * forward - Math.sin(headingRad) * left;
       vdy = Math.sin(headingRad) * forward + Math.cos(headingRad) * left;
     }
-    vdz = up !== 0 ? up : gains.verticalPerS * ((target[2] ?? 0) - z);
+    vdz = up !== 0 ? up : verticalPerS * ((target[2] ?? 0) - z);
   }
-  const limit = Math.min(sp.speedLimitMps, airframe.maxHorizontalSpeedMps);
-  const speed = Math.hypot(vdx, vdy);
+  const limit = Math.min(sp.speedLimitMps, args[a + DV_MAX_HORIZONTAL] ?? 0);
+  const speed = hypot2(vdx, vdy);
   if (speed > limit) {
     vdx *= limit / speed;
     vdy *= limit / speed;
   }
-  out[0] = vdx;
-  out[1] = vdy;
-  out[2] = clamp(vdz, -airframe.maxVerticalSpeedMps, airframe.maxVerticalSpeedMps);
+  out[o] = vdx;
+  out[o + 1] = vdy;
+  const maxVertical = args[a + DV_MAX_VERTICAL] ?? 0;
+  out[o + 2] = clamp(vdz, -maxVertical, maxVertical);
 }
