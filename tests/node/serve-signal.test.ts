@@ -8,7 +8,8 @@
  */
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
-import { describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { LIB_BIN, acquire } from '../support/lock.ts';
 import { REPO_DIR } from '../support/paths.ts';
 
 /** Child pids of `pid` (Linux /proc). */
@@ -50,6 +51,11 @@ function serverPid(root: number): number | undefined {
 }
 
 describe.skipIf(process.platform !== 'linux')('npm run quadsim -- serve and Ctrl-C', () => {
+  // `npm run quadsim` rebuilds lib/bin/ (prequadsim): not while another test's CLI runs from it.
+  let release = (): void => undefined;
+  beforeAll(async () => void (release = await acquire(LIB_BIN)), 600_000);
+  afterAll(() => release());
+
   it('a server frozen when the process group gets SIGINT still prints "stopped" and ends', async () => {
     const child = spawn(
       'npm',

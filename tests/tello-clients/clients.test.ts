@@ -15,6 +15,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ensureBuild } from '../e2e/dist.ts';
+import { LIB_BIN, exclusive } from '../support/lock.ts';
 import {
   M,
   MOVE_CM,
@@ -306,26 +307,32 @@ describe.skipIf(SKIP !== undefined)(
     }, 120_000);
 
     it('`quadsim serve` as the README starts it: djitellopy connects, reads battery, distance and height', async () => {
-      // The README's command line, stopped as the README's user stops it: Ctrl-C.
-      const server = NsProcess.spawn([
-        'npm',
-        'run',
-        '--silent',
-        'quadsim',
-        '--',
-        'serve',
-        'scenes/tello.json',
-        '--address',
-        `alpha=${droneIp(1)}`,
-      ]);
-      const ready = (): Promise<string> =>
-        server.line(
-          (l) => l.startsWith(`alpha: udp ${droneIp(1)}:8889`),
-          // `npm run quadsim` bundles the CLI first (prequadsim: npm run build:cli), seconds on a loaded 2-core machine.
-          120_000,
-          'quadsim serve listening',
-        );
-      const { run, result, why } = await flyClient(python, server, 'connect.py', [droneIp(1)], 60_000, ready);
+      // `npm run quadsim` rebuilds lib/bin/ first (prequadsim): not while another test's CLI runs from it.
+      const {
+        server,
+        flight: { run, result, why },
+      } = await exclusive(LIB_BIN, async () => {
+        // The README's command line, stopped as the README's user stops it: Ctrl-C.
+        const server = NsProcess.spawn([
+          'npm',
+          'run',
+          '--silent',
+          'quadsim',
+          '--',
+          'serve',
+          'scenes/tello.json',
+          '--address',
+          `alpha=${droneIp(1)}`,
+        ]);
+        const ready = (): Promise<string> =>
+          server.line(
+            (l) => l.startsWith(`alpha: udp ${droneIp(1)}:8889`),
+            // `npm run quadsim` bundles the CLI first (prequadsim: npm run build:cli), seconds on a loaded 2-core machine.
+            120_000,
+            'quadsim serve listening',
+          );
+        return { server, flight: await flyClient(python, server, 'connect.py', [droneIp(1)], 60_000, ready) };
+      });
       expect(run.code, why).toBe(0);
       expect(result['sent'], why).toEqual(['command', 'battery?', 'tof?']);
       expect(result['query_battery'], why).toBeGreaterThanOrEqual(90);

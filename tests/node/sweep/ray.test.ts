@@ -11,9 +11,11 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { LIB_BIN, acquire } from '../../support/lock.ts';
 import { ROOT, SMALL_PLAN } from './helpers.ts';
 
 let dir = '';
+let release = (): void => undefined;
 
 function run(command: string, args: readonly string[]): string {
   const done = spawnSync(command, args, {
@@ -26,12 +28,16 @@ function run(command: string, args: readonly string[]): string {
   return done.stdout;
 }
 
-beforeAll(() => {
+beforeAll(async () => {
+  release = await acquire(LIB_BIN); // no other test rebuilds lib/bin/ under the Ray tasks
   dir = mkdtempSync(join(tmpdir(), 'quadsim-ray-'));
   run(resolve(ROOT, 'node_modules/.bin/vite'), ['build', '--config', 'vite.cli.config.ts']); // Ray tasks run the built CLI
   run('bash', ['scripts/setup-python.sh', '--ray']);
 }, 300_000);
-afterAll(() => rmSync(dir, { recursive: true, force: true }));
+afterAll(() => {
+  rmSync(dir, { recursive: true, force: true });
+  release();
+});
 
 describe('sweeps on Ray', () => {
   it('scripts/sweep-ray.py on a local two-CPU head node gives the local sweep’s bytes', () => {
