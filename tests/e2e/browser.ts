@@ -1,6 +1,7 @@
 /**
- * Headless Debian Chromium for the browser tests (WebGL2 on SwiftShader): a fresh profile per
- * launch, screenshots under test-output/e2e/, and small page helpers.
+ * Headless Debian Chromium for the browser tests (WebGL2 on SwiftShader): one browser for the whole
+ * run (globalSetup.ts starts it), a fresh context (its own cookies, storage and cache) per test file,
+ * screenshots under test-output/e2e/, and small page helpers.
  *
  * Functions passed to `page.evaluate` run in the page: they must not use anything from this module
  * (they are serialised), hence the local `Window & { quadsim?: Simulator }` casts inside them.
@@ -12,23 +13,14 @@ import { chromium, type BrowserContext, type Frame, type Locator, type Page } fr
 import { afterAll, beforeAll, inject } from 'vitest';
 import type { Simulator } from '../../src/app/api.ts';
 import type { ViewInspection } from '../../src/view/types.ts';
+import { CHROMIUM, CHROMIUM_ARGS } from './chromium.ts';
 import { ROOT } from './dist.ts';
+
+export { CHROMIUM, CHROMIUM_ARGS } from './chromium.ts';
 
 export type QuadsimWindow = Window & { quadsim?: Simulator };
 
-export const CHROMIUM = process.env['QUADSIM_CHROMIUM'] ?? '/usr/bin/chromium';
 export const SHOTS = join(ROOT, 'test-output/e2e');
-
-export const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-quic',
-];
 
 export interface Browser {
   readonly context: BrowserContext;
@@ -39,14 +31,44 @@ export interface Browser {
   close(): Promise<void>;
 }
 
-export async function launch(): Promise<Browser> {
+/** The browser's context: a new one in the run's shared browser, or a browser of its own. */
+async function openContext(): Promise<{ context: BrowserContext; close: () => Promise<void> }> {
+  const viewport = { width: 1280, height: 800 };
+  const shared = inject('chromiumWsEndpoint') as string | undefined;
+  if (shared !== undefined) {
+    const browser = await chromium.connect(shared);
+    const context = await browser.newContext({ viewport });
+    return {
+      context,
+      close: async () => {
+        await context.close();
+        await browser.close(); // disconnects; the run's browser stays up for the next file
+      },
+    };
+  }
   const profile = mkdtempSync(join(tmpdir(), 'quadsim-e2e-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
     headless: true,
     args: CHROMIUM_ARGS,
-    viewport: { width: 1280, height: 800 },
+    viewport,
   });
+  return {
+    context,
+    close: async () => {
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * A fresh browser context for a test file: in the run's shared Chromium (launching Chromium for each
+ * file cost seconds of the two cores, and the GPU process keeps its compiled shaders between files),
+ * or in a Chromium of its own when the run has none.
+ */
+export async function launch(): Promise<Browser> {
+  const { context, close } = await openContext();
   const problems: string[] = [];
   const watch = (page: Page): void => {
     page.on('console', (message) => {
@@ -65,10 +87,7 @@ export async function launch(): Promise<Browser> {
     context,
     problems,
     newPage: () => context.newPage(),
-    close: async () => {
-      await context.close();
-      rmSync(profile, { recursive: true, force: true });
-    },
+    close,
   };
 }
 

@@ -77,6 +77,7 @@ describe('embed.html', () => {
       ),
     ).toBeGreaterThan(frames);
     await shot(page, 'embed-direct-takeoff');
+    await page.close(); // its simulators would go on rendering beside the next test's
   });
 
   it('drives the iframe over postMessage (#frame-takeoff), same origin and cross-origin when allowed', async () => {
@@ -146,6 +147,7 @@ describe('embed.html', () => {
     expect(warnings.some((w) => w.includes('refused') && w.includes(otherOrigin))).toBe(true);
     expect(await logText(page)).not.toContain('takeoff → ok');
     await shot(page, 'embed-foreign-origin-refused');
+    await page.close(); // its simulators would go on rendering beside the next test's
   });
 });
 
@@ -203,6 +205,7 @@ describe('the library build (dist/quadsim.js)', () => {
     expect(styled.rules).toBeGreaterThan(50);
     expect(styled.display).not.toBe('inline');
     await shot(page, 'library-host-takeoff');
+    await page.close(); // its simulators would go on rendering beside the next test's
   });
 });
 

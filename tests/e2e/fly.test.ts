@@ -5,7 +5,7 @@
  * small hosts get the compact layout: embed.html's 360 px iframe and a 390×844 phone keep the view and
  * the console on screen.
  */
-import type { Page } from 'playwright-core';
+import type { BrowserContext, Page } from 'playwright-core';
 import { beforeAll, describe, expect, inject, it } from 'vitest';
 import {
   altitude,
@@ -218,8 +218,15 @@ describe('the page', () => {
 });
 
 describe('small hosts', () => {
+  // Their own pages in the same context: the main page, done with, would go on rendering beside them.
+  let host: BrowserContext;
+  beforeAll(async () => {
+    host = page.context();
+    await page.close();
+  });
+
   it("embed.html's 360 px iframe shows the view and the console (compact layout)", async () => {
-    const embed = await page.context().newPage();
+    const embed = await host.newPage();
     await embed.setViewportSize({ width: 1400, height: 900 });
     await embed.goto(new URL('embed.html', inject('baseUrl')).href);
     const frame = embed.frameLocator('#frame-host');
@@ -244,7 +251,7 @@ describe('small hosts', () => {
   });
 
   it('a 390×844 touch phone shows the view first with the touch joystick, the console on the first screen', async () => {
-    const browser = page.context().browser();
+    const browser = host.browser();
     if (browser === null) throw new Error('no browser');
     const context = await browser.newContext({
       viewport: { width: 390, height: 844 },
