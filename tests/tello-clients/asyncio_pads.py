@@ -10,31 +10,20 @@ so stdout carries only the JSON lines of common.py.
 """
 
 import asyncio
-import contextlib
-import os
 import sys
-import traceback
 
 from tello_asyncio import MissionPadDetection, Tello, Vector
 
-from common import Listen, checkpoint, emit
+from common import Listen, async_stepper, checkpoint, run
 
 host = sys.argv[1]
 listen = Listen()
-
-
-result = {"host": host, "pads": {}}
+result = {"host": host, "steps": [], "pads": {}}
+call = async_stepper(result, listen)
 
 
 async def main():
     drone = Tello(drone_host=host)
-
-    async def call(name, fn, check=True):
-        with contextlib.redirect_stdout(listen):
-            value = await fn()
-        if check:
-            checkpoint(name)
-        return value
 
     async def pads(name):
         await asyncio.sleep(0.25)  # two state lines
@@ -64,11 +53,4 @@ async def main():
     checkpoint("after the error")
 
 
-try:
-    asyncio.run(main())
-    result["sent"] = list(listen.sent)
-    emit({"result": result})
-except Exception as e:  # report what happened instead of a bare traceback
-    result["sent"] = list(listen.sent)
-    emit({"error": f"{type(e).__name__}: {e}", "trace": traceback.format_exc(), "result": result})
-    os._exit(1)
+run(lambda: asyncio.run(main()), result, listen.sent)

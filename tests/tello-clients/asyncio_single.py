@@ -9,35 +9,21 @@ its own stdout carries the JSON lines of common.py.
 
 import asyncio
 import contextlib
-import os
 import sys
-import traceback
 
 from tello_asyncio import Tello
 
-from common import Listen, checkpoint, emit
+from common import Listen, async_stepper, run
 
 host = sys.argv[1]
 cm = int(sys.argv[2]) if len(sys.argv) > 2 else 100
 listen = Listen()
-
-
 result = {"host": host, "steps": []}
+step = async_stepper(result, listen)
 
 
 async def main():
     drone = Tello(drone_host=host)
-    loop = asyncio.get_running_loop()
-
-    async def step(name, call, check=True):
-        t0 = loop.time()
-        with contextlib.redirect_stdout(listen):
-            value = await call()
-        result["steps"].append({"call": name, "value": value, "s": round(loop.time() - t0, 3)})
-        if check:
-            checkpoint(name, value=value)
-        return value
-
     await step("connect", drone.connect)  # sends command, then battery?
     await step("takeoff", drone.takeoff)
     await step("move_forward", lambda: drone.move_forward(cm))
@@ -61,11 +47,4 @@ async def main():
         await drone.disconnect()
 
 
-try:
-    asyncio.run(main())
-    result["sent"] = list(listen.sent)
-    emit({"result": result})
-except Exception as e:  # report what happened instead of a bare traceback
-    result["sent"] = list(listen.sent)
-    emit({"error": f"{type(e).__name__}: {e}", "trace": traceback.format_exc(), "result": result})
-    os._exit(1)
+run(lambda: asyncio.run(main()), result, listen.sent)

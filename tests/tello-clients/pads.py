@@ -7,29 +7,20 @@ go_xyz_speed_yaw_mid (`jump`), the state's get_mission_pad_id / get_mission_pad_
 mpry, a pad out of view (djitellopy raises), disable_mission_pads.
 """
 
-import os
 import sys
 import time
-import traceback
 
 from djitellopy import Tello, TelloException
 
-from common import SENT, checkpoint, emit, listen, timed
+from common import SENT, checkpoint, listen, run, stepper
 
 host = sys.argv[1]
 listen(Tello.LOGGER)
 result = {"host": host, "steps": [], "pads": {}}
+step = stepper(result)
 
 
-def step(name, fn, check=True):
-    value, seconds = timed(fn)
-    result["steps"].append({"call": name, "value": value, "s": seconds})
-    if check:
-        checkpoint(name, value=value)
-    return value
-
-
-def pads(name):
+def pads(tello, name):
     """The state line's pad fields, read after two state lines (0.2 s) so they are fresh."""
     time.sleep(0.25)
     result["pads"][name] = {
@@ -41,24 +32,24 @@ def pads(name):
     }
 
 
-try:
+def main():
     tello = Tello(host)
     step("connect", tello.connect)
-    pads("connected")
+    pads(tello, "connected")
     step("enable_mission_pads", tello.enable_mission_pads, check=False)
     step("set_mission_pad_detection_direction(0)", lambda: tello.set_mission_pad_detection_direction(0), check=False)
-    pads("mon on the ground")
+    pads(tello, "mon on the ground")
     step("takeoff", tello.takeoff)
-    pads("over pad 1")
+    pads(tello, "over pad 1")
     step("go_xyz_speed_mid(100, 0, 100, 50, 1)", lambda: tello.go_xyz_speed_mid(100, 0, 100, 50, 1))
-    pads("over pad 3")
+    pads(tello, "over pad 3")
     step("go_xyz_speed_mid(30, -20, 90, 40, 3)", lambda: tello.go_xyz_speed_mid(30, -20, 90, 40, 3))
-    pads("pad 3 frame")
+    pads(tello, "pad 3 frame")
     step(
         "go_xyz_speed_yaw_mid(50, 0, 100, 50, 90, 3, 4)",
         lambda: tello.go_xyz_speed_yaw_mid(50, 0, 100, 50, 90, 3, 4),
     )
-    pads("over pad 4")
+    pads(tello, "over pad 4")
     step(
         "curve_xyz_speed_mid(-50, -30, 100, -100, 0, 100, 60, 4)",
         lambda: tello.curve_xyz_speed_mid(-50, -30, 100, -100, 0, 100, 60, 4),
@@ -70,12 +61,8 @@ try:
         result["out_of_view"] = str(e)
     checkpoint("out of view")
     step("disable_mission_pads", tello.disable_mission_pads, check=False)
-    pads("moff")
+    pads(tello, "moff")
     step("land", tello.land)
-    result["sent"] = list(SENT)
-    emit({"result": result})
-except Exception as e:  # report what happened instead of a bare traceback
-    result["sent"] = list(SENT)
-    emit({"error": f"{type(e).__name__}: {e}", "trace": traceback.format_exc(), "result": result})
-    # Not sys.exit: Tello.__del__ would send `land` at interpreter shutdown (see single.py).
-    os._exit(1)
+
+
+run(main, result, SENT)

@@ -3,29 +3,20 @@
 Usage: python single.py <drone-ip> [<cm>]   (the forward distance; default 100)
 """
 
-import os
 import sys
-import traceback
 
 from djitellopy import Tello
 
-from common import SENT, checkpoint, emit, listen, timed
+from common import SENT, listen, run, stepper
 
 host = sys.argv[1]
 cm = int(sys.argv[2]) if len(sys.argv) > 2 else 100
 listen(Tello.LOGGER)
 result = {"host": host, "steps": []}
+step = stepper(result)
 
 
-def step(name, fn, check=True):
-    value, seconds = timed(fn)
-    result["steps"].append({"call": name, "value": value, "s": seconds})
-    if check:
-        checkpoint(name, value=value)
-    return value
-
-
-try:
+def main():
     tello = Tello(host)
     step("connect", tello.connect)
     result["state_keys"] = sorted(tello.get_current_state().keys())
@@ -44,11 +35,6 @@ try:
     step("get_battery", tello.get_battery, check=False)
     step("get_yaw", tello.get_yaw, check=False)
     step("land", tello.land)
-    result["sent"] = list(SENT)
-    emit({"result": result})
-except Exception as e:  # report what happened instead of a bare traceback
-    result["sent"] = list(SENT)
-    emit({"error": f"{type(e).__name__}: {e}", "trace": traceback.format_exc(), "result": result})
-    # Not sys.exit: Tello.__del__ would send `land` at interpreter shutdown, when djitellopy's receiver
-    # thread no longer runs, and wait 3 × 7 s for an answer it cannot read.
-    os._exit(1)
+
+
+run(main, result, SENT)
