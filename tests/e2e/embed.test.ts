@@ -7,7 +7,7 @@
  */
 import type { Frame, Page } from 'playwright-core';
 import type { Simulator } from '../../src/app/api.ts';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
 import { altitude, launch, pollUntil, shot, simTime, waitForSimulator, type Browser } from './browser.ts';
 
 let browser: Browser | undefined;
@@ -21,6 +21,13 @@ beforeAll(async () => {
 afterAll(async () => {
   if (browser !== undefined && browser.problems.length > 0) console.log(browser.problems.join('\n'));
   await browser?.close();
+});
+
+/** The pages a test opened: closed after it, also when it fails (their simulators would go on
+ * rendering on the CPU beside the next test's). */
+const opened: Page[] = [];
+afterEach(async () => {
+  for (const page of opened.splice(0)) await page.close();
 });
 
 const directAltitude = (p: Page): Promise<number> =>
@@ -44,7 +51,7 @@ const logText = (p: Page): Promise<string> => p.locator('#log').innerText();
 describe('embed.html', () => {
   it('drives the direct simulator through createSimulator (#direct-takeoff)', async () => {
     const page = await browserPage();
-    await page.goto(new URL('embed.html', base).href);
+    await open(page, new URL('embed.html', base).href);
     await page.waitForFunction(
       () => {
         const sim = window.quadsimDirect;
@@ -77,7 +84,6 @@ describe('embed.html', () => {
       ),
     ).toBeGreaterThan(frames);
     await shot(page, 'embed-direct-takeoff');
-    await page.close(); // its simulators would go on rendering beside the next test's
   });
 
   it('drives the iframe over postMessage (#frame-takeoff), same origin and cross-origin when allowed', async () => {
@@ -90,7 +96,7 @@ describe('embed.html', () => {
       ],
     ] as const) {
       const page = await browserPage();
-      await page.goto(url);
+      await open(page, url);
       const frame = await simulatorFrame(page);
       expect(await altitude(frame)).toBeLessThan(0.1);
       await page.click('#frame-takeoff');
@@ -131,7 +137,7 @@ describe('embed.html', () => {
       if (m.type() === 'warning') warnings.push(m.text());
     });
     const frameUrl = new URL('index.html', base).href;
-    await page.goto(`${otherOrigin}/embed.html?frame=${encodeURIComponent(frameUrl)}&frameAllow=none`);
+    await open(page, `${otherOrigin}/embed.html?frame=${encodeURIComponent(frameUrl)}&frameAllow=none`);
     const frame = await simulatorFrame(page);
     const t0 = await simTime(frame);
     await page.click('#frame-takeoff');
@@ -147,7 +153,6 @@ describe('embed.html', () => {
     expect(warnings.some((w) => w.includes('refused') && w.includes(otherOrigin))).toBe(true);
     expect(await logText(page)).not.toContain('takeoff → ok');
     await shot(page, 'embed-foreign-origin-refused');
-    await page.close(); // its simulators would go on rendering beside the next test's
   });
 });
 
@@ -169,7 +174,7 @@ describe('the library build (dist/quadsim.js)', () => {
 </script>`,
       }),
     );
-    await page.goto(hostUrl);
+    await open(page, hostUrl);
     await page.waitForFunction(
       () => {
         const sim = (window as Window & { librarySim?: Simulator }).librarySim;
@@ -205,11 +210,18 @@ describe('the library build (dist/quadsim.js)', () => {
     expect(styled.rules).toBeGreaterThan(50);
     expect(styled.display).not.toBe('inline');
     await shot(page, 'library-host-takeoff');
-    await page.close(); // its simulators would go on rendering beside the next test's
   });
 });
 
 async function browserPage(): Promise<Page> {
   if (browser === undefined) throw new Error('no browser');
-  return browser.newPage();
+  const page = await browser.newPage();
+  opened.push(page);
+  return page;
 }
+
+/**
+ * Opens `url` without waiting for its load event (the simulators' workers and the iframe's page,
+ * which take long on a loaded machine): each test then waits for the simulator it drives.
+ */
+const open = (page: Page, url: string): Promise<unknown> => page.goto(url, { waitUntil: 'domcontentloaded' });
