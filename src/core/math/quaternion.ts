@@ -41,7 +41,12 @@ export const EULER_YAW = 2;
  * `eulerFromQuaternion` (the same expressions, the same bits) writing roll, pitch and yaw (rad) at
  * `out[o + EULER_ROLL]`, `[o + EULER_PITCH]`, `[o + EULER_YAW]`.
  */
-export function eulerFromQuaternionInto(q: ArrayLike<number>, offset: number, out: Float64Array, o: number): void {
+export function eulerFromQuaternionInto(
+  q: ArrayLike<number>,
+  offset: number,
+  out: Float64Array,
+  o: number,
+): void {
   const w = q[offset] ?? 1;
   const x = q[offset + 1] ?? 0;
   const y = q[offset + 2] ?? 0;
