@@ -39,7 +39,15 @@ export default defineConfig({
       { extends: true, test: { name: 'pure', include: PURE, isolate: false } },
       {
         extends: true,
-        test: { name: 'node', include: ['tests/node/**/*.test.ts', 'tests/tello-clients/**/*.test.ts'] },
+        test: {
+          name: 'node',
+          include: [
+            'tests/node/**/*.test.ts',
+            'tests/tello-clients/**/*.test.ts',
+            // Isolated: the shard pool's tests block on Atomics.wait.
+            'tests/worker/**/*.test.ts',
+          ],
+        },
       },
     ],
   },
