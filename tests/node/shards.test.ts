@@ -3,12 +3,22 @@
  * the same bytes (CSV and stdout) as with one thread — with turbulence, with the effects beyond the
  * paper (downwash from a drone of another shard), and when drones of different shards collide.
  */
+import { Worker } from 'node:worker_threads';
 import { describe, expect, it } from 'vitest';
-import { parseScene } from '../../src/core/index.ts';
+import { fleetStorageBytes, parseScene } from '../../src/core/index.ts';
+import {
+  CONTROL_BYTES,
+  EXIT_GENERATION,
+  FAILED,
+  GENERATION,
+  READY,
+  type ShardWorkerData,
+} from '../../src/host/shards/protocol.ts';
 import { runHeadless, prepareRun } from '../../src/node/run.ts';
 import type { HeadlessSimulator } from '../../src/host/headless.ts';
 import { createHeadlessSimulatorOnThreads } from '../../src/node/shards/headless.ts';
 import { createShardedSimulation } from '../../src/node/shards/shardedSimulation.ts';
+import { workerEntry } from '../../src/node/workerEntry.ts';
 import { firstDroneOf, sceneFile, sceneText } from '../support/scenes.ts';
 
 interface Output {
@@ -200,5 +210,44 @@ describe('a run on several threads', () => {
     single.advance(1);
     expect(single.sim.drones[0]?.z ?? 0).toBeGreaterThan(0.1);
     single.dispose();
+  });
+
+  it('a shard worker started after its simulation ended returns at once', async () => {
+    // The simulation wrote EXIT_GENERATION before this worker loaded: it must not wait for a step.
+    const parsed = parseScene(JSON.parse(lineScene(2, 2)));
+    if (!parsed.ok) throw new Error('line scene');
+    const control = new SharedArrayBuffer(CONTROL_BYTES);
+    const block = new Int32Array(control);
+    Atomics.store(block, GENERATION, EXIT_GENERATION);
+    const workerData: ShardWorkerData = {
+      worker: 0,
+      control,
+      fleet: new SharedArrayBuffer(fleetStorageBytes(2)),
+      airframes: parsed.value.drones.map((d) => d.airframe),
+      gravityMps2: parsed.value.physics.gravityMps2,
+      physicsStepS: 0.001,
+      chunkDrones: 1,
+      spinChecks: 0,
+      failedIndex: FAILED,
+      readyIndex: READY,
+    };
+    const entry = workerEntry(
+      new URL('../../src/node/shards/shardedSimulation.ts', import.meta.url).href,
+      'shardWorker',
+    );
+    const worker = new Worker(entry, { workerData });
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    try {
+      const ended = await new Promise<string>((resolve) => {
+        timer = setTimeout(() => resolve('still running after 20 s'), 20_000);
+        worker.once('exit', (code) => resolve(`exited ${String(code)}`));
+        worker.once('error', (error) => resolve(String(error)));
+      });
+      expect(ended).toBe('exited 0');
+      expect(Atomics.load(block, FAILED)).toBe(0);
+    } finally {
+      clearTimeout(timer);
+      await worker.terminate();
+    }
   });
 });

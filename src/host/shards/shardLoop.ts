@@ -37,17 +37,20 @@ export function runShard(data: ShardWorkerData, log: (line: string) => void): vo
     const size = data.chunkDrones;
     const chunks = Math.ceil(count / size);
     let seen = Atomics.load(control, GENERATION);
+    // Ended before this worker started: no generation change is coming to wake a wait.
+    if (seen === EXIT_GENERATION) return;
     Atomics.add(control, READY, 1);
     Atomics.notify(control, READY);
     for (;;) {
       let generation = Atomics.load(control, GENERATION);
       for (let i = 0; i < data.spinChecks && generation === seen; i++)
         generation = Atomics.load(control, GENERATION);
+      // Before every wait: the exit is the last change the generation makes.
+      if (generation === EXIT_GENERATION) return;
       if (generation === seen) {
         Atomics.wait(control, GENERATION, seen);
         continue;
       }
-      if (generation === EXIT_GENERATION) return;
       seen = generation;
       for (
         let c = takeChunk(control, generation, chunks);
