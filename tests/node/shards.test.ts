@@ -4,7 +4,7 @@
  * paper (downwash from a drone of another shard), and when drones of different shards collide.
  */
 import { Worker } from 'node:worker_threads';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { fleetStorageBytes, parseScene } from '../../src/core/index.ts';
 import {
   CONTROL_BYTES,
@@ -248,6 +248,33 @@ describe('a run on several threads', () => {
     } finally {
       clearTimeout(timer);
       await worker.terminate();
+    }
+  });
+
+  it('fails for good when a step throws on the simulation thread while the workers may be busy', () => {
+    const parsed = parseScene(JSON.parse(lineScene(16, 2)));
+    if (!parsed.ok) throw new Error('line scene');
+    const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
+    try {
+      const integrate = vi.spyOn(two.sim, 'stepIntegrate').mockImplementation(() => {
+        throw new Error('boom');
+      });
+      let thrown: unknown;
+      // The simulation's thread takes a chunk in almost every step; a few tries make sure.
+      for (let k = 0; k < 100 && thrown === undefined; k++) {
+        try {
+          two.step();
+        } catch (error) {
+          thrown = error;
+        }
+      }
+      expect(String(thrown)).toMatch(/a step failed on the simulation's thread: Error: boom/);
+      integrate.mockRestore();
+      // No step after it: the workers may still be writing the failed step's drones.
+      expect(() => two.step()).toThrow(/the sharded simulation failed/);
+      expect(() => two.advance(0.1)).toThrow(/the sharded simulation failed/);
+    } finally {
+      two.dispose();
     }
   });
 });

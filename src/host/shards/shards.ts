@@ -220,11 +220,11 @@ class Barrier {
     }
   }
 
-  private fail(message: string): never {
+  private fail(message: string, cause?: unknown): never {
     // A step may be half done (between stepBegin and stepEnd) and a worker still writing: no step after.
     this.failure = message;
     this.dispose();
-    throw new Error(message);
+    throw new Error(message, cause === undefined ? undefined : { cause });
   }
 
   step(): void {
@@ -241,9 +241,14 @@ class Barrier {
     const size = this.chunkDrones;
     const chunks = this.chunks;
     let mine = 0;
-    for (let k = takeChunk(c, generation, chunks); k >= 0; k = takeChunk(c, generation, chunks)) {
-      sim.stepIntegrate(k * size, Math.min(this.count, (k + 1) * size));
-      mine++;
+    try {
+      for (let k = takeChunk(c, generation, chunks); k >= 0; k = takeChunk(c, generation, chunks)) {
+        sim.stepIntegrate(k * size, Math.min(this.count, (k + 1) * size));
+        mine++;
+      }
+    } catch (error) {
+      // The workers may still be on this step's chunks: a next step would reset DONE under them.
+      this.fail(`a step failed on the simulation's thread: ${String(error)}`, error);
     }
     this.awaitWorkers(chunks - mine);
     this.steps++;
