@@ -15,6 +15,7 @@
  * `attach` message and blocks only until they say ready in the control block.
  */
 import type { SimulationStepping } from '../host/headlessApi.ts';
+import { reportFailure } from '../host/shards/protocol.ts';
 import {
   createShardedSimulationWith,
   simulationOnThisThread,
@@ -68,14 +69,37 @@ export function threadsPlan(
 /** The shard workers, started and loaded, waiting for a simulation to attach to. */
 export class ShardPool {
   private closed = false;
+  /** The control block of the simulation attached last (its workers' failures are counted there). */
+  private control: SharedArrayBuffer | undefined;
+  /** Why a worker of the pool died after it had started: no simulation attaches after that. */
+  private died: string | undefined;
 
-  private constructor(private readonly workers: readonly Worker[]) {}
+  private constructor(
+    private readonly workers: readonly Worker[],
+    private readonly log: (line: string) => void,
+  ) {
+    // A worker that dies later (a crash, out of memory) is reported in the control block it serves,
+    // so the simulation's next step fails instead of waiting for it.
+    workers.forEach((w, i) => {
+      w.onerror = (event: ErrorEvent) => {
+        const why = `shard worker ${String(i)} died${event.message ? `: ${event.message}` : ''}`;
+        this.log(`quadsim: ${why}`);
+        this.died ??= why;
+        if (this.control !== undefined) reportFailure(new Int32Array(this.control));
+      };
+    });
+  }
 
   /**
    * Starts `count` workers with `spawn` and waits until each has loaded; rejects (and ends every one)
    * when one fails to start or to load within `timeoutMs`.
    */
-  static start(count: number, spawn: (name: string) => Worker, timeoutMs: number): Promise<ShardPool> {
+  static start(
+    count: number,
+    spawn: (name: string) => Worker,
+    timeoutMs: number,
+    log: (line: string) => void = (line) => console.error(line),
+  ): Promise<ShardPool> {
     const workers: Worker[] = [];
     return new Promise<ShardPool>((resolve, reject) => {
       let loaded = 0;
@@ -86,7 +110,7 @@ export class ShardPool {
         settled = true;
         clearTimeout(timer);
         for (const w of workers) w.onmessage = w.onerror = w.onmessageerror = null;
-        if (problem === undefined) resolve(new ShardPool(workers));
+        if (problem === undefined) resolve(new ShardPool(workers, log));
         else {
           for (const w of workers) w.terminate();
           reject(new Error(problem));
@@ -124,8 +148,10 @@ export class ShardPool {
 
   /** Hands one simulation's shards to the first `data.length` workers (shards.ts `StartShardWorkers`). */
   readonly attach: StartShardWorkers = (data) => {
+    if (this.died !== undefined) throw new Error(`the pool cannot take a simulation: ${this.died}`);
     if (this.closed || data.length > this.workers.length)
       throw new Error(`the pool has ${String(this.size)} shard workers, ${String(data.length)} asked`);
+    this.control = data[0]?.control;
     data.forEach((d, i) => {
       const message: ToShard = { type: 'attach', data: d };
       this.workers[i]?.postMessage(message);

@@ -7,7 +7,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Scene } from '../../src/core/index.ts';
-import { reportFailure, type ShardWorkerData } from '../../src/host/shards/protocol.ts';
+import { READY, reportFailure, type ShardWorkerData } from '../../src/host/shards/protocol.ts';
 import { pooledStepping, ShardPool } from '../../src/worker/shardPool.ts';
 import type { ToShard } from '../../src/worker/shardWorker.ts';
 import { buildScene, firstDroneOf, sceneFile } from '../support/scenes.ts';
@@ -40,6 +40,12 @@ class FakeWorker {
 const failingOnAttach = (w: FakeWorker, m: ToShard): void => {
   if (m.type === 'ping') w.say({ type: 'pong' });
   else reportFailure(new Int32Array((m.data as ShardWorkerData).control));
+};
+
+/** Loads, answers pings; on attach, says ready in the control block and then takes no chunk. */
+const readyOnAttach = (w: FakeWorker, m: ToShard): void => {
+  if (m.type === 'ping') w.say({ type: 'pong' });
+  else Atomics.add(new Int32Array((m.data as ShardWorkerData).control), READY, 1);
 };
 
 function spawner(workers: FakeWorker[], make: () => FakeWorker): (name: string) => Worker {
@@ -134,5 +140,34 @@ describe('pooledStepping', () => {
     expect(failed.sim.timeS).toBeGreaterThan(0);
     stepping.build(scene(8), {});
     expect(log).toHaveLength(1);
+  });
+});
+
+describe('a started pool', () => {
+  it('reports a worker that dies after it started: the next step fails, later scenes run alone', async () => {
+    const workers: FakeWorker[] = [];
+    const poolLog: string[] = [];
+    const pending = ShardPool.start(
+      1,
+      spawner(workers, () => new FakeWorker(readyOnAttach)),
+      5000,
+      (l) => poolLog.push(l),
+    );
+    workers[0]?.say({ type: 'ready' });
+    const pool = await pending;
+    const log: string[] = [];
+    const stepping = pooledStepping(pool, { threads: 2, minDrones: 4 }, (l) => log.push(l));
+    const sharded = stepping.build(scene(4), {});
+    expect(sharded.threads).toBe(2);
+    sharded.step(); // the fake worker takes no chunk: this thread does them all
+    workers[0]?.onerror?.({ message: 'out of memory' } as ErrorEvent);
+    expect(poolLog).toEqual(['quadsim: shard worker 0 died: out of memory']);
+    expect(() => sharded.step()).toThrow(/a shard worker failed/);
+    const alone = stepping.build(scene(8), {});
+    expect(alone.threads).toBe(1);
+    expect(log.at(-1)).toBe(
+      'quadsim: the shard workers failed (Error: the pool cannot take a simulation: shard worker 0 died: out of memory); one simulation worker from now on',
+    );
+    alone.step();
   });
 });

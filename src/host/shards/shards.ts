@@ -45,8 +45,8 @@ const DEFAULT_SPIN_CHECKS = 2000;
 /** Drones per chunk, default: a chunk's integration takes some tens of microseconds. */
 const DEFAULT_CHUNK_DRONES = 64;
 
-/** Longest wait for the workers to start, or for one step of theirs, ms, before it is an error. */
-const WORKER_TIMEOUT_MS = 60_000;
+/** Longest wait for the workers to start, or for one step of theirs, ms, before it is an error (default). */
+export const WORKER_TIMEOUT_MS = 60_000;
 
 /** Options of `createShardedSimulation`. */
 export interface ShardOptions {
@@ -58,6 +58,12 @@ export interface ShardOptions {
   readonly chunkDrones?: number;
   /** Longest wait for the workers to be ready, ms; default `WORKER_TIMEOUT_MS`. */
   readonly startTimeoutMs?: number;
+  /**
+   * Longest wait for the workers' chunks of one step, ms; default `WORKER_TIMEOUT_MS`. It is how a
+   * worker that dies during a step is noticed when its host cannot say so meanwhile (Node's 'error'
+   * event runs on the event loop this thread blocks).
+   */
+  readonly stepTimeoutMs?: number;
 }
 
 /** How the chunks of the steps so far were shared (`ShardedSimulation.shares`). */
@@ -140,10 +146,13 @@ export function createShardedSimulationWith(
   const timeoutMs = options.startTimeoutMs ?? WORKER_TIMEOUT_MS;
   if (!(Number.isFinite(timeoutMs) && timeoutMs > 0))
     throw new RangeError(`startTimeoutMs must be a positive number of ms, got ${String(timeoutMs)}`);
+  const stepTimeoutMs = options.stepTimeoutMs ?? WORKER_TIMEOUT_MS;
+  if (!(Number.isFinite(stepTimeoutMs) && stepTimeoutMs > 0))
+    throw new RangeError(`stepTimeoutMs must be a positive number of ms, got ${String(stepTimeoutMs)}`);
   const fleet = new SharedArrayBuffer(fleetStorageBytes(count));
   const sim = new ShardStepped(scene, { ...simOptions, fleetBuffer: () => fleet });
   const spinChecks = options.spinChecks ?? DEFAULT_SPIN_CHECKS;
-  const barrier = new Barrier(sim, fleet, threads, chunkDrones, spinChecks, start);
+  const barrier = new Barrier(sim, fleet, threads, chunkDrones, spinChecks, stepTimeoutMs, start);
   barrier.awaitReady(timeoutMs);
   sim.barrier = barrier;
   return stepped(
@@ -183,6 +192,7 @@ class Barrier {
     threads: number,
     private readonly chunkDrones: number,
     private readonly spinChecks: number,
+    private readonly stepTimeoutMs: number,
     start: StartShardWorkers,
   ) {
     const controlBuffer = new SharedArrayBuffer(CONTROL_BYTES);
@@ -231,6 +241,8 @@ class Barrier {
     if (this.failure !== undefined) throw new Error(`the sharded simulation failed: ${this.failure}`);
     const sim = this.sim;
     const c = this.control;
+    // A worker whose host reported it dead between steps (Node's 'error', a Web Worker's onerror).
+    if (Atomics.load(c, FAILED) > 0) this.fail('a shard worker failed (its message is logged)');
     sim.stepBegin();
     const generation = (this.generation % (GENERATION_LIMIT - 1)) + 1;
     this.generation = generation;
@@ -261,11 +273,11 @@ class Barrier {
     let done = Atomics.load(c, DONE);
     for (let i = 0; i < this.spinChecks && done < chunks; i++) done = Atomics.load(c, DONE);
     // In slices, so a worker's failure that lands between the check and the wait is seen within 50 ms.
-    const deadline = done < chunks ? Date.now() + WORKER_TIMEOUT_MS : 0;
+    const deadline = done < chunks ? Date.now() + this.stepTimeoutMs : 0;
     while (done < chunks) {
       if (Atomics.load(c, FAILED) > 0) this.fail('a shard worker failed (its message is logged)');
       if (Date.now() > deadline)
-        this.fail(`shard workers did not finish a step in ${String(WORKER_TIMEOUT_MS / 1000)} s`);
+        this.fail(`shard workers did not finish a step in ${String(this.stepTimeoutMs / 1000)} s`);
       Atomics.wait(c, DONE, done, 50);
       done = Atomics.load(c, DONE);
     }

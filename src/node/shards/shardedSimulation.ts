@@ -37,8 +37,11 @@ const startWorkerThreads: StartShardWorkers = (data) => {
       const worker = new Worker(entry, { workerData });
       // The workers never keep the process alive: the simulation's thread owns the run.
       worker.unref();
-      // A worker that dies outside its own catch (a module that cannot load): counted as failed, and
-      // its 'error' event handled, never an uncaught exception that ends the process.
+      // A worker that dies outside its own catch (a module that cannot load, a crash): counted as
+      // failed, and its 'error' event handled, never an uncaught exception that ends the process. The
+      // event runs on this thread's event loop, which a step blocks in Atomics.wait: a death between
+      // steps is noticed by the next step; one during a step only by the per-step timeout
+      // (`ShardOptions.stepTimeoutMs`, 60 s by default).
       worker.on('error', (error) => {
         if (released) return;
         console.error(`quadsim shard worker ${String(workerData.worker)}: ${String(error)}`);
