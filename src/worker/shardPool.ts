@@ -123,9 +123,11 @@ export class ShardPool {
       try {
         for (let i = 0; i < count; i++) {
           const worker = spawn(`quadsim-shard-${String(i)}`);
-          worker.onmessage = (event: MessageEvent<FromShard>) => {
-            if (event.data.type === 'pong' && ++answered === count) settle(undefined);
-            if (event.data.type !== 'ready' || ++loaded < count) return;
+          worker.onmessage = (event: MessageEvent<unknown>) => {
+            // Whatever arrives is checked: a message not of FromShard's shape is no answer.
+            const type = messageType(event.data);
+            if (type === 'pong' && ++answered === count) settle(undefined);
+            if (type !== 'ready' || ++loaded < count) return;
             const ping: ToShard = { type: 'ping' };
             for (const w of workers) w.postMessage(ping);
           };
@@ -165,6 +167,13 @@ export class ShardPool {
     this.closed = true;
     for (const w of this.workers) w.terminate();
   }
+}
+
+/** The `type` of a shard worker's message when it is one of `FromShard`'s, else undefined. */
+function messageType(data: unknown): FromShard['type'] | undefined {
+  if (typeof data !== 'object' || data === null) return undefined;
+  const type = (data as { type?: unknown }).type;
+  return type === 'ready' || type === 'pong' ? type : undefined;
 }
 
 /**

@@ -144,6 +144,21 @@ describe('pooledStepping', () => {
 });
 
 describe('a started pool', () => {
+  it('ignores messages that are not a shard worker’s, and still starts', async () => {
+    const workers: FakeWorker[] = [];
+    const pending = ShardPool.start(
+      2,
+      spawner(workers, () => new FakeWorker(readyOnAttach)),
+      5000,
+    );
+    for (const hostile of [null, undefined, 42, 'ready', [], {}, { type: 7 }, { type: 'attach' }])
+      workers[0]?.say(hostile);
+    for (const w of workers) w.say({ type: 'ready' });
+    const pool = await pending;
+    expect(pool.size).toBe(2);
+    pool.close();
+  });
+
   it('reports a worker that dies after it started: the next step fails, later scenes run alone', async () => {
     const workers: FakeWorker[] = [];
     const poolLog: string[] = [];
