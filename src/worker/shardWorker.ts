@@ -4,7 +4,7 @@
  * (src/host/shards/shardLoop.ts) for every `attach` message, one simulation at a time, until that
  * simulation ends it. Anything else is logged and ignored.
  */
-import { reportFailure, type ShardWorkerData } from '../host/shards/protocol.ts';
+import { CONTROL_BYTES, reportFailure, type ShardWorkerData } from '../host/shards/protocol.ts';
 import { runShard, shardDataProblem } from '../host/shards/shardLoop.ts';
 
 /** The messages between the simulation worker and a shard worker. */
@@ -32,8 +32,8 @@ scope.onmessage = (event) => {
     // A control block it could still report to: the simulation's thread hears of it at once.
     const control: unknown =
       typeof data === 'object' && data !== null ? (data as { control?: unknown }).control : undefined;
-    if (control instanceof SharedArrayBuffer && control.byteLength >= 32)
-      reportFailure(new Int32Array(control, 0, 8));
+    if (control instanceof SharedArrayBuffer && control.byteLength >= CONTROL_BYTES)
+      reportFailure(new Int32Array(control, 0, CONTROL_BYTES / Int32Array.BYTES_PER_ELEMENT));
     return;
   }
   runShard(data as ShardWorkerData, (line) => console.error(line));

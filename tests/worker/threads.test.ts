@@ -6,10 +6,12 @@
  * shard's data.
  */
 import { describe, expect, it } from 'vitest';
+import { fleetStorageBytes } from '../../src/core/index.ts';
 import { CONTROL_BYTES } from '../../src/host/shards/protocol.ts';
 import { shardDataProblem } from '../../src/host/shards/shardLoop.ts';
 import { MAX_AUTO_THREADS, MIN_SHARDED_DRONES, threadsPlan } from '../../src/worker/shardPool.ts';
 import { pageThreads, simulationWorkerName, threadsOfWorkerName } from '../../src/worker/workerName.ts';
+import { buildScene, sceneFile } from '../support/scenes.ts';
 
 describe('the simulation worker name', () => {
   it('carries the thread count and reads it back', () => {
@@ -67,11 +69,12 @@ describe('threadsPlan', () => {
 });
 
 describe('a shard worker message', () => {
+  const airframes = buildScene(sceneFile('default')).drones.map((d) => d.airframe);
   const good = {
     worker: 0,
     control: new SharedArrayBuffer(CONTROL_BYTES),
-    fleet: new SharedArrayBuffer(64),
-    airframes: [],
+    fleet: new SharedArrayBuffer(fleetStorageBytes(airframes.length)),
+    airframes,
     gravityMps2: 9.81,
     physicsStepS: 0.001,
     chunkDrones: 4,
@@ -89,5 +92,25 @@ describe('a shard worker message', () => {
     expect(shardDataProblem({ ...good, airframes: 'x' })).toMatch(/airframes/);
     expect(shardDataProblem({ ...good, physicsStepS: Number.NaN })).toMatch(/physicsStepS/);
     expect(shardDataProblem({ ...good, chunkDrones: 0 })).toMatch(/chunkDrones/);
+  });
+
+  it('is refused when its numbers or airframes cannot be a shard of its fleet', () => {
+    for (const physicsStepS of [0, -0.001])
+      expect(shardDataProblem({ ...good, physicsStepS })).toBe(
+        'physicsStepS must be a positive number of seconds',
+      );
+    expect(shardDataProblem({ ...good, physicsStepS: Number.POSITIVE_INFINITY })).toBe(
+      'physicsStepS must be a finite number',
+    );
+    for (const key of ['worker', 'spinChecks'])
+      for (const bad of [-1, 1.5])
+        expect(shardDataProblem({ ...good, [key]: bad })).toBe(`${key} must be a whole number ≥ 0`);
+    for (const bad of [null, 3, 'x', [good.airframes[0]]])
+      expect(shardDataProblem({ ...good, airframes: [bad] })).toBe('airframes must be an array of objects');
+    const bytes = fleetStorageBytes(airframes.length);
+    expect(shardDataProblem({ ...good, airframes: [...airframes, ...airframes] })).toBe(
+      `airframes must be one per drone of the fleet: ${String(2 * airframes.length)} airframes for a fleet of ${String(bytes)} bytes`,
+    );
+    expect(shardDataProblem({ ...good, airframes: [] })).toMatch(/one per drone of the fleet/);
   });
 });

@@ -6,7 +6,7 @@
  * motor times, accelerations, reports) until none is left (protocol.ts). Returns when the generation
  * becomes `EXIT_GENERATION`. Only `Atomics` and `SharedArrayBuffer`: no host API.
  */
-import { FleetShard, type Airframe } from '../../core/index.ts';
+import { FleetShard, fleetStorageBytes, type Airframe } from '../../core/index.ts';
 import {
   CONTROL_BYTES,
   DONE,
@@ -76,9 +76,19 @@ export function shardDataProblem(value: unknown): string | undefined {
   if (!(v['control'] instanceof SharedArrayBuffer) || !(v['fleet'] instanceof SharedArrayBuffer))
     return 'control and fleet must be SharedArrayBuffers';
   if (v['control'].byteLength < CONTROL_BYTES) return 'control is smaller than a control block';
-  if (!Array.isArray(v['airframes'])) return 'airframes must be an array';
+  const airframes = v['airframes'];
+  if (!Array.isArray(airframes)) return 'airframes must be an array';
+  if (!airframes.every((a) => typeof a === 'object' && a !== null && !Array.isArray(a)))
+    return 'airframes must be an array of objects';
+  if (fleetStorageBytes(airframes.length) !== v['fleet'].byteLength)
+    return `airframes must be one per drone of the fleet: ${String(airframes.length)} airframes for a fleet of ${String(v['fleet'].byteLength)} bytes`;
   for (const key of ['worker', 'gravityMps2', 'physicsStepS', 'chunkDrones', 'spinChecks'] as const)
     if (typeof v[key] !== 'number' || !Number.isFinite(v[key])) return `${key} must be a finite number`;
+  if (!((v['physicsStepS'] as number) > 0)) return 'physicsStepS must be a positive number of seconds';
+  for (const key of ['worker', 'spinChecks'] as const) {
+    const n = v[key] as number;
+    if (!Number.isInteger(n) || n < 0) return `${key} must be a whole number ≥ 0`;
+  }
   const chunkDrones = v['chunkDrones'] as number;
   if (!Number.isInteger(chunkDrones) || chunkDrones < 1) return 'chunkDrones must be a whole number ≥ 1';
   return undefined;
