@@ -50,16 +50,31 @@ export interface ThreadsContext {
   readonly asked: number | undefined;
 }
 
-/** How many threads to run on, and from how many drones; or why one worker. */
+/**
+ * How many threads to run on, and from how many drones (and, when fewer than the page asked, why:
+ * `capped`, for the console); or why one worker. The page's `threads` is capped by the cores the
+ * browser reports: a thread beyond them only spins for a core another has.
+ */
 export function threadsPlan(
   context: ThreadsContext,
-): { readonly threads: number; readonly minDrones: number } | { readonly why: string } {
+):
+  | { readonly threads: number; readonly minDrones: number; readonly capped?: string }
+  | { readonly why: string } {
   if (!context.isolated || typeof SharedArrayBuffer === 'undefined')
     return { why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)' };
-  if (context.asked !== undefined)
-    return context.asked === 1
-      ? { why: 'the page asked for one thread' }
-      : { threads: context.asked, minDrones: context.asked };
+  const asked = context.asked;
+  if (asked !== undefined) {
+    if (asked === 1) return { why: 'the page asked for one thread' };
+    const reported = context.cores;
+    const cores =
+      reported !== undefined && Number.isFinite(reported) && reported >= 1 ? Math.floor(reported) : undefined;
+    const threads = Math.min(asked, MAX_PAGE_THREADS, cores ?? MAX_PAGE_THREADS);
+    const capped = `the page asked for ${String(asked)} threads, the browser reports ${String(cores)} core${cores === 1 ? '' : 's'}`;
+    if (threads < 2) return { why: capped };
+    return threads < asked
+      ? { threads, minDrones: threads, capped: `${capped}: ${String(threads)} threads` }
+      : { threads, minDrones: threads };
+  }
   const cores = context.cores ?? 1;
   const threads = Math.min(MAX_AUTO_THREADS, MAX_PAGE_THREADS, Math.floor(cores));
   if (!(threads >= 2)) return { why: `the browser reports ${String(context.cores ?? 'no')} cores` };

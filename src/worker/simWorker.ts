@@ -101,6 +101,7 @@ async function startThreads(): Promise<SimulationStepping | undefined> {
     console.info(`quadsim: one simulation worker (${plan.why})`);
     return undefined;
   }
+  if (plan.capped !== undefined) console.info(`quadsim: ${plan.capped}`);
   try {
     const pool = await ShardPool.start(plan.threads - 1, createShardWorker, SHARD_START_TIMEOUT_MS);
     console.info(

@@ -64,7 +64,23 @@ describe('threadsPlan', () => {
   });
 
   it('shards every scene of at least as many drones as the threads the page asks', () => {
-    expect(threadsPlan({ isolated: true, cores: 2, asked: 3 })).toEqual({ threads: 3, minDrones: 3 });
+    expect(threadsPlan({ isolated: true, cores: 4, asked: 3 })).toEqual({ threads: 3, minDrones: 3 });
+    expect(threadsPlan({ isolated: true, cores: undefined, asked: 16 })).toEqual({
+      threads: 16,
+      minDrones: 16,
+    });
+  });
+
+  it('caps the threads the page asks at the cores, saying so', () => {
+    expect(threadsPlan({ isolated: true, cores: 2, asked: 16 })).toEqual({
+      threads: 2,
+      minDrones: 2,
+      capped: 'the page asked for 16 threads, the browser reports 2 cores: 2 threads',
+    });
+    expect(threadsPlan({ isolated: true, cores: 2, asked: 3 })).toMatchObject({ threads: 2 });
+    expect(threadsPlan({ isolated: true, cores: 1, asked: 4 })).toEqual({
+      why: 'the page asked for 4 threads, the browser reports 1 core',
+    });
   });
 });
 
