@@ -17,7 +17,10 @@ import {
 import { runHeadless, prepareRun } from '../../src/node/run.ts';
 import type { HeadlessSimulator } from '../../src/host/headless.ts';
 import { createHeadlessSimulatorOnThreads } from '../../src/node/shards/headless.ts';
-import { createShardedSimulation } from '../../src/node/shards/shardedSimulation.ts';
+import {
+  createShardedSimulation,
+  type ShardedSimulation,
+} from '../../src/node/shards/shardedSimulation.ts';
 import { workerEntry } from '../../src/node/workerEntry.ts';
 import { firstDroneOf, sceneFile, sceneText } from '../support/scenes.ts';
 
@@ -54,6 +57,24 @@ function lineScene(count: number, spacingM: number): string {
     yawDeg: i === count - 1 ? 180 : 0,
   }));
   return JSON.stringify(file);
+}
+
+/** Every drone's state, acceleration, battery and motor time as the bytes of their float64s. */
+function physicsBytes(s: ShardedSimulation): Buffer {
+  const values = s.sim.internalDrones.flatMap((d) => [
+    ...d.state,
+    ...d.accelerationWorld,
+    d.battery.energyJ,
+    d.motorTimeS,
+  ]);
+  return Buffer.from(Float64Array.from(values).buffer);
+}
+
+/** The same to the bit (−0 is not 0, unlike text), and the same surfaces and phases. */
+function sameBits(a: ShardedSimulation, b: ShardedSimulation): boolean {
+  const flags = (s: ShardedSimulation): string =>
+    s.sim.internalDrones.map((d) => `${String(d.onSurface)} ${d.phase}`).join(';');
+  return physicsBytes(a).equals(physicsBytes(b)) && flags(a) === flags(b);
 }
 
 describe('a run on several threads', () => {
@@ -97,27 +118,32 @@ describe('a run on several threads', () => {
     if (!parsed.ok) throw new Error('line scene');
     const one = createShardedSimulation(parsed.value, {}, { threads: 1 });
     const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
-    expect(two.threads).toBe(2);
-    const stateOf = (s: typeof one): string =>
-      s.sim.drones.map((d) => `${String(d.x)} ${String(d.y)} ${String(d.z)} ${d.phase}`).join(';');
-    for (const s of [one, two]) s.sim.submit('d14: forward 300');
-    let differences = 0;
-    for (let k = 0; k < 4000; k++) {
-      one.step();
-      two.step();
-      if (stateOf(one) !== stateOf(two)) differences++;
+    try {
+      expect(two.threads).toBe(2);
+      const stateOf = (s: typeof one): string =>
+        s.sim.drones.map((d) => `${String(d.x)} ${String(d.y)} ${String(d.z)} ${d.phase}`).join(';');
+      for (const s of [one, two]) s.sim.submit('d14: forward 300');
+      let differences = 0;
+      for (let k = 0; k < 4000; k++) {
+        one.step();
+        two.step();
+        if (stateOf(one) !== stateOf(two) || !sameBits(one, two)) differences++;
+      }
+      expect(differences).toBe(0);
+      expect(two.sim.drone('d15')?.phase).toBe('crashed'); // d14 flew into it
+      const shares = two.shares();
+      expect(shares.chunks).toBe(4000 * 16);
+      expect(shares.byWorkers).toBeGreaterThan(0);
+      expect(shares.byWorkers).toBeLessThan(shares.chunks);
+      // Disposed, it steps on alone, still the same.
+      two.dispose();
+      one.advance(0.5);
+      two.advance(0.5);
+      expect(stateOf(two)).toBe(stateOf(one));
+      expect(sameBits(one, two)).toBe(true);
+    } finally {
+      for (const s of [one, two]) s.dispose();
     }
-    expect(differences).toBe(0);
-    expect(two.sim.drone('d15')?.phase).toBe('crashed'); // d14 flew into it
-    const shares = two.shares();
-    expect(shares.chunks).toBe(4000 * 16);
-    expect(shares.byWorkers).toBeGreaterThan(0);
-    expect(shares.byWorkers).toBeLessThan(shares.chunks);
-    // Disposed, it steps on alone, still the same.
-    two.dispose();
-    one.advance(0.5);
-    two.advance(0.5);
-    expect(stateOf(two)).toBe(stateOf(one));
   });
 
   it('takes off, drains, lands and reports on the workers as on one thread, to the bit after every step', () => {
@@ -133,30 +159,25 @@ describe('a run on several threads', () => {
     if (!parsed.ok) throw new Error('line scene');
     const one = createShardedSimulation(parsed.value, {}, { threads: 1 });
     const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
-    const fingerprint = (s: typeof one): string =>
-      s.sim.internalDrones
-        .map((d) =>
-          [...d.state, ...d.accelerationWorld, d.battery.energyJ, d.motorTimeS, d.onSurface, d.phase].join(
-            ',',
-          ),
-        )
-        .join(';');
-    for (const s of [one, two]) s.sim.submit('all: takeoff');
-    let differences = 0;
-    const events: string[][] = [[], []];
-    for (let k = 0; k < 3000; k++) {
-      one.step();
-      two.step();
-      if (fingerprint(one) !== fingerprint(two)) differences++;
-      events[0]?.push(...one.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
-      events[1]?.push(...two.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+    try {
+      for (const s of [one, two]) s.sim.submit('all: takeoff');
+      let differences = 0;
+      const events: string[][] = [[], []];
+      for (let k = 0; k < 3000; k++) {
+        one.step();
+        two.step();
+        if (!sameBits(one, two)) differences++;
+        events[0]?.push(...one.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+        events[1]?.push(...two.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+      }
+      expect(differences).toBe(0);
+      expect(events[1]).toEqual(events[0]);
+      const kinds = new Set(events[0]?.map((e) => e.split(' ')[2]));
+      expect([...kinds].sort()).toEqual(['battery-empty', 'takeoff', 'touchdown']);
+      expect(two.shares().byWorkers).toBeGreaterThan(0);
+    } finally {
+      for (const s of [one, two]) s.dispose();
     }
-    expect(differences).toBe(0);
-    expect(events[1]).toEqual(events[0]);
-    const kinds = new Set(events[0]?.map((e) => e.split(' ')[2]));
-    expect([...kinds].sort()).toEqual(['battery-empty', 'takeoff', 'touchdown']);
-    expect(two.shares().byWorkers).toBeGreaterThan(0);
-    for (const s of [one, two]) s.dispose();
   });
 
   it('the headless simulator on 2 threads answers and flies as on one, across a scene reload', async () => {
