@@ -173,13 +173,13 @@ describe('a started pool', () => {
     const log: string[] = [];
     const stepping = pooledStepping(pool, { threads: 2, minDrones: 4 }, (l) => log.push(l));
     const sharded = stepping.build(scene(4), {});
-    expect(sharded.threads).toBe(2);
+    expect(log).toHaveLength(1);
+    expect(log[0]).toMatch(/\(4 drones\) on 2 threads$/);
     sharded.step(); // the fake worker takes no chunk: this thread does them all
     workers[0]?.onerror?.({ message: 'out of memory' } as ErrorEvent);
     expect(poolLog).toEqual(['quadsim: shard worker 0 died: out of memory']);
     expect(() => sharded.step()).toThrow(/a shard worker failed/);
     const alone = stepping.build(scene(8), {});
-    expect(alone.threads).toBe(1);
     expect(log.at(-1)).toBe(
       'quadsim: the shard workers failed (Error: the pool cannot take a simulation: shard worker 0 died: out of memory); one simulation worker from now on',
     );
