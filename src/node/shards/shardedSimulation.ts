@@ -39,9 +39,10 @@ const startWorkerThreads: StartShardWorkers = (data) => {
       worker.unref();
       // A worker that dies outside its own catch (a module that cannot load, a crash): counted as
       // failed, and its 'error' event handled, never an uncaught exception that ends the process. The
-      // event runs on this thread's event loop, which a step blocks in Atomics.wait: a death between
-      // steps is noticed by the next step; one during a step only by the per-step timeout
-      // (`ShardOptions.stepTimeoutMs`, 60 s by default).
+      // event runs on this thread's event loop, which a step blocks in Atomics.wait: a death is
+      // noticed by the next step when the loop runs between steps (a served simulation); one during
+      // a step, or in a run that steps without yielding, only by the per-step timeout
+      // (`ShardOptions.stepTimeoutMs`, 60 s by default) if a step waits for the dead worker's chunk.
       worker.on('error', (error) => {
         if (released) return;
         console.error(`quadsim shard worker ${String(workerData.worker)}: ${String(error)}`);
