@@ -86,6 +86,8 @@ export class ShardPool {
   private closed = false;
   /** The control block of the simulation attached last (its workers' failures are counted there). */
   private control: SharedArrayBuffer | undefined;
+  /** Workers that simulation uses (the first ones). */
+  private attached = 0;
   /** Why a worker of the pool died after it had started: no simulation attaches after that. */
   private died: string | undefined;
 
@@ -100,14 +102,14 @@ export class ShardPool {
         const why = `shard worker ${String(i)} died${event.message ? `: ${event.message}` : ''}`;
         this.log(`quadsim: ${why}`);
         this.died ??= why;
-        if (this.control !== undefined) reportFailure(new Int32Array(this.control));
+        if (this.control !== undefined && i < this.attached) reportFailure(new Int32Array(this.control));
       };
     });
   }
 
   /**
    * Starts `count` workers with `spawn` and waits until each has loaded; rejects (and ends every one)
-   * when one fails to start or to load within `timeoutMs`.
+   * when one fails to start or to load within `timeoutMs`. A worker that dies later is said with `log`.
    */
   static start(
     count: number,
@@ -169,6 +171,7 @@ export class ShardPool {
     if (this.closed || data.length > this.workers.length)
       throw new Error(`the pool has ${String(this.size)} shard workers, ${String(data.length)} asked`);
     this.control = data[0]?.control;
+    this.attached = data.length;
     data.forEach((d, i) => {
       const message: ToShard = { type: 'attach', data: d };
       this.workers[i]?.postMessage(message);
