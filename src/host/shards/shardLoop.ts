@@ -76,9 +76,9 @@ export function shardDataProblem(value: unknown): string | undefined {
   if (!(v['control'] instanceof SharedArrayBuffer) || !(v['fleet'] instanceof SharedArrayBuffer))
     return 'control and fleet must be SharedArrayBuffers';
   if (v['control'].byteLength < CONTROL_BYTES) return 'control is smaller than a control block';
-  const airframes = v['airframes'];
+  const airframes: unknown = v['airframes'];
   if (!Array.isArray(airframes)) return 'airframes must be an array';
-  if (!airframes.every((a) => typeof a === 'object' && a !== null && !Array.isArray(a)))
+  if (!(airframes as unknown[]).every((a) => typeof a === 'object' && a !== null && !Array.isArray(a)))
     return 'airframes must be an array of objects';
   if (fleetStorageBytes(airframes.length) !== v['fleet'].byteLength)
     return `airframes must be one per drone of the fleet: ${String(airframes.length)} airframes for a fleet of ${String(v['fleet'].byteLength)} bytes`;
