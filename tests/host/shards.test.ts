@@ -34,9 +34,9 @@ describe('the per-step timeout', () => {
       for (const d of data) Atomics.add(new Int32Array(d.control), READY, 1);
       return { release: () => undefined };
     };
-    expect(() =>
-      createShardedSimulationWith(scene(4), {}, { threads: 2, stepTimeoutMs: 0 }, start),
-    ).toThrow(/stepTimeoutMs must be a positive number of ms/);
+    expect(() => createShardedSimulationWith(scene(4), {}, { threads: 2, stepTimeoutMs: 0 }, start)).toThrow(
+      /stepTimeoutMs must be a positive number of ms/,
+    );
     const sharded = createShardedSimulationWith(
       scene(4),
       {},

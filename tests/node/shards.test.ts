@@ -17,10 +17,7 @@ import {
 import { runHeadless, prepareRun } from '../../src/node/run.ts';
 import type { HeadlessSimulator } from '../../src/host/headless.ts';
 import { createHeadlessSimulatorOnThreads } from '../../src/node/shards/headless.ts';
-import {
-  createShardedSimulation,
-  type ShardedSimulation,
-} from '../../src/node/shards/shardedSimulation.ts';
+import { createShardedSimulation, type ShardedSimulation } from '../../src/node/shards/shardedSimulation.ts';
 import { workerEntry } from '../../src/node/workerEntry.ts';
 import { firstDroneOf, sceneFile, sceneText } from '../support/scenes.ts';
 
