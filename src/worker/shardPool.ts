@@ -15,6 +15,7 @@
  * `attach` message and blocks only until they say ready in the control block.
  */
 import type { SimulationStepping } from '../host/headlessApi.ts';
+import { reportFailure } from '../host/shards/protocol.ts';
 import {
   createShardedSimulationWith,
   simulationOnThisThread,
@@ -49,16 +50,31 @@ export interface ThreadsContext {
   readonly asked: number | undefined;
 }
 
-/** How many threads to run on, and from how many drones; or why one worker. */
+/**
+ * How many threads to run on, and from how many drones (and, when fewer than the page asked, why:
+ * `capped`, for the console); or why one worker. The page's `threads` is capped by the cores the
+ * browser reports: a thread beyond them only spins for a core another has.
+ */
 export function threadsPlan(
   context: ThreadsContext,
-): { readonly threads: number; readonly minDrones: number } | { readonly why: string } {
+):
+  | { readonly threads: number; readonly minDrones: number; readonly capped?: string }
+  | { readonly why: string } {
   if (!context.isolated || typeof SharedArrayBuffer === 'undefined')
     return { why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)' };
-  if (context.asked !== undefined)
-    return context.asked === 1
-      ? { why: 'the page asked for one thread' }
-      : { threads: context.asked, minDrones: context.asked };
+  const asked = context.asked;
+  if (asked !== undefined) {
+    if (asked === 1) return { why: 'the page asked for one thread' };
+    const reported = context.cores;
+    const cores =
+      reported !== undefined && Number.isFinite(reported) && reported >= 1 ? Math.floor(reported) : undefined;
+    const threads = Math.min(asked, MAX_PAGE_THREADS, cores ?? MAX_PAGE_THREADS);
+    const capped = `the page asked for ${String(asked)} threads, the browser reports ${String(cores)} core${cores === 1 ? '' : 's'}`;
+    if (threads < 2) return { why: capped };
+    return threads < asked
+      ? { threads, minDrones: threads, capped: `${capped}: ${String(threads)} threads` }
+      : { threads, minDrones: threads };
+  }
   const cores = context.cores ?? 1;
   const threads = Math.min(MAX_AUTO_THREADS, MAX_PAGE_THREADS, Math.floor(cores));
   if (!(threads >= 2)) return { why: `the browser reports ${String(context.cores ?? 'no')} cores` };
@@ -68,14 +84,39 @@ export function threadsPlan(
 /** The shard workers, started and loaded, waiting for a simulation to attach to. */
 export class ShardPool {
   private closed = false;
+  /** The control block of the simulation attached last (its workers' failures are counted there). */
+  private control: SharedArrayBuffer | undefined;
+  /** Workers that simulation uses (the first ones). */
+  private attached = 0;
+  /** Why a worker of the pool died after it had started: no simulation attaches after that. */
+  private died: string | undefined;
 
-  private constructor(private readonly workers: readonly Worker[]) {}
+  private constructor(
+    private readonly workers: readonly Worker[],
+    private readonly log: (line: string) => void,
+  ) {
+    // A worker that dies later (a crash, out of memory) is reported in the control block it serves,
+    // so the simulation's next step fails instead of waiting for it.
+    workers.forEach((w, i) => {
+      w.onerror = (event: ErrorEvent) => {
+        const why = `shard worker ${String(i)} died${event.message ? `: ${event.message}` : ''}`;
+        this.log(`quadsim: ${why}`);
+        this.died ??= why;
+        if (this.control !== undefined && i < this.attached) reportFailure(new Int32Array(this.control));
+      };
+    });
+  }
 
   /**
    * Starts `count` workers with `spawn` and waits until each has loaded; rejects (and ends every one)
-   * when one fails to start or to load within `timeoutMs`.
+   * when one fails to start or to load within `timeoutMs`. A worker that dies later is said with `log`.
    */
-  static start(count: number, spawn: (name: string) => Worker, timeoutMs: number): Promise<ShardPool> {
+  static start(
+    count: number,
+    spawn: (name: string) => Worker,
+    timeoutMs: number,
+    log: (line: string) => void = (line) => console.error(line),
+  ): Promise<ShardPool> {
     const workers: Worker[] = [];
     return new Promise<ShardPool>((resolve, reject) => {
       let loaded = 0;
@@ -86,7 +127,7 @@ export class ShardPool {
         settled = true;
         clearTimeout(timer);
         for (const w of workers) w.onmessage = w.onerror = w.onmessageerror = null;
-        if (problem === undefined) resolve(new ShardPool(workers));
+        if (problem === undefined) resolve(new ShardPool(workers, log));
         else {
           for (const w of workers) w.terminate();
           reject(new Error(problem));
@@ -99,9 +140,11 @@ export class ShardPool {
       try {
         for (let i = 0; i < count; i++) {
           const worker = spawn(`quadsim-shard-${String(i)}`);
-          worker.onmessage = (event: MessageEvent<FromShard>) => {
-            if (event.data.type === 'pong' && ++answered === count) settle(undefined);
-            if (event.data.type !== 'ready' || ++loaded < count) return;
+          worker.onmessage = (event: MessageEvent<unknown>) => {
+            // Whatever arrives is checked: a message not of FromShard's shape is no answer.
+            const type = messageType(event.data);
+            if (type === 'pong' && ++answered === count) settle(undefined);
+            if (type !== 'ready' || ++loaded < count) return;
             const ping: ToShard = { type: 'ping' };
             for (const w of workers) w.postMessage(ping);
           };
@@ -124,8 +167,11 @@ export class ShardPool {
 
   /** Hands one simulation's shards to the first `data.length` workers (shards.ts `StartShardWorkers`). */
   readonly attach: StartShardWorkers = (data) => {
+    if (this.died !== undefined) throw new Error(`the pool cannot take a simulation: ${this.died}`);
     if (this.closed || data.length > this.workers.length)
       throw new Error(`the pool has ${String(this.size)} shard workers, ${String(data.length)} asked`);
+    this.control = data[0]?.control;
+    this.attached = data.length;
     data.forEach((d, i) => {
       const message: ToShard = { type: 'attach', data: d };
       this.workers[i]?.postMessage(message);
@@ -139,6 +185,13 @@ export class ShardPool {
     this.closed = true;
     for (const w of this.workers) w.terminate();
   }
+}
+
+/** The `type` of a shard worker's message when it is one of `FromShard`'s, else undefined. */
+function messageType(data: unknown): FromShard['type'] | undefined {
+  if (typeof data !== 'object' || data === null) return undefined;
+  const type = (data as { type?: unknown }).type;
+  return type === 'ready' || type === 'pong' ? type : undefined;
 }
 
 /**

@@ -3,12 +3,22 @@
  * the same bytes (CSV and stdout) as with one thread — with turbulence, with the effects beyond the
  * paper (downwash from a drone of another shard), and when drones of different shards collide.
  */
-import { describe, expect, it } from 'vitest';
-import { parseScene } from '../../src/core/index.ts';
+import { Worker } from 'node:worker_threads';
+import { describe, expect, it, vi } from 'vitest';
+import { fleetStorageBytes, parseScene } from '../../src/core/index.ts';
+import {
+  CONTROL_BYTES,
+  EXIT_GENERATION,
+  FAILED,
+  GENERATION,
+  READY,
+  type ShardWorkerData,
+} from '../../src/host/shards/protocol.ts';
 import { runHeadless, prepareRun } from '../../src/node/run.ts';
 import type { HeadlessSimulator } from '../../src/host/headless.ts';
 import { createHeadlessSimulatorOnThreads } from '../../src/node/shards/headless.ts';
-import { createShardedSimulation } from '../../src/node/shards/shardedSimulation.ts';
+import { createShardedSimulation, type ShardedSimulation } from '../../src/node/shards/shardedSimulation.ts';
+import { workerEntry } from '../../src/node/workerEntry.ts';
 import { firstDroneOf, sceneFile, sceneText } from '../support/scenes.ts';
 
 interface Output {
@@ -44,6 +54,24 @@ function lineScene(count: number, spacingM: number): string {
     yawDeg: i === count - 1 ? 180 : 0,
   }));
   return JSON.stringify(file);
+}
+
+/** Every drone's state, acceleration, battery and motor time as the bytes of their float64s. */
+function physicsBytes(s: ShardedSimulation): Buffer {
+  const values = s.sim.internalDrones.flatMap((d) => [
+    ...d.state,
+    ...d.accelerationWorld,
+    d.battery.energyJ,
+    d.motorTimeS,
+  ]);
+  return Buffer.from(Float64Array.from(values).buffer);
+}
+
+/** The same to the bit (−0 is not 0, unlike text), and the same surfaces and phases. */
+function sameBits(a: ShardedSimulation, b: ShardedSimulation): boolean {
+  const flags = (s: ShardedSimulation): string =>
+    s.sim.internalDrones.map((d) => `${String(d.onSurface)} ${d.phase}`).join(';');
+  return physicsBytes(a).equals(physicsBytes(b)) && flags(a) === flags(b);
 }
 
 describe('a run on several threads', () => {
@@ -87,27 +115,32 @@ describe('a run on several threads', () => {
     if (!parsed.ok) throw new Error('line scene');
     const one = createShardedSimulation(parsed.value, {}, { threads: 1 });
     const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
-    expect(two.threads).toBe(2);
-    const stateOf = (s: typeof one): string =>
-      s.sim.drones.map((d) => `${String(d.x)} ${String(d.y)} ${String(d.z)} ${d.phase}`).join(';');
-    for (const s of [one, two]) s.sim.submit('d14: forward 300');
-    let differences = 0;
-    for (let k = 0; k < 4000; k++) {
-      one.step();
-      two.step();
-      if (stateOf(one) !== stateOf(two)) differences++;
+    try {
+      expect(two.threads).toBe(2);
+      const stateOf = (s: typeof one): string =>
+        s.sim.drones.map((d) => `${String(d.x)} ${String(d.y)} ${String(d.z)} ${d.phase}`).join(';');
+      for (const s of [one, two]) s.sim.submit('d14: forward 300');
+      let differences = 0;
+      for (let k = 0; k < 4000; k++) {
+        one.step();
+        two.step();
+        if (stateOf(one) !== stateOf(two) || !sameBits(one, two)) differences++;
+      }
+      expect(differences).toBe(0);
+      expect(two.sim.drone('d15')?.phase).toBe('crashed'); // d14 flew into it
+      const shares = two.shares();
+      expect(shares.chunks).toBe(4000 * 16);
+      expect(shares.byWorkers).toBeGreaterThan(0);
+      expect(shares.byWorkers).toBeLessThan(shares.chunks);
+      // Disposed, it steps on alone, still the same.
+      two.dispose();
+      one.advance(0.5);
+      two.advance(0.5);
+      expect(stateOf(two)).toBe(stateOf(one));
+      expect(sameBits(one, two)).toBe(true);
+    } finally {
+      for (const s of [one, two]) s.dispose();
     }
-    expect(differences).toBe(0);
-    expect(two.sim.drone('d15')?.phase).toBe('crashed'); // d14 flew into it
-    const shares = two.shares();
-    expect(shares.chunks).toBe(4000 * 16);
-    expect(shares.byWorkers).toBeGreaterThan(0);
-    expect(shares.byWorkers).toBeLessThan(shares.chunks);
-    // Disposed, it steps on alone, still the same.
-    two.dispose();
-    one.advance(0.5);
-    two.advance(0.5);
-    expect(stateOf(two)).toBe(stateOf(one));
   });
 
   it('takes off, drains, lands and reports on the workers as on one thread, to the bit after every step', () => {
@@ -123,30 +156,25 @@ describe('a run on several threads', () => {
     if (!parsed.ok) throw new Error('line scene');
     const one = createShardedSimulation(parsed.value, {}, { threads: 1 });
     const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
-    const fingerprint = (s: typeof one): string =>
-      s.sim.internalDrones
-        .map((d) =>
-          [...d.state, ...d.accelerationWorld, d.battery.energyJ, d.motorTimeS, d.onSurface, d.phase].join(
-            ',',
-          ),
-        )
-        .join(';');
-    for (const s of [one, two]) s.sim.submit('all: takeoff');
-    let differences = 0;
-    const events: string[][] = [[], []];
-    for (let k = 0; k < 3000; k++) {
-      one.step();
-      two.step();
-      if (fingerprint(one) !== fingerprint(two)) differences++;
-      events[0]?.push(...one.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
-      events[1]?.push(...two.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+    try {
+      for (const s of [one, two]) s.sim.submit('all: takeoff');
+      let differences = 0;
+      const events: string[][] = [[], []];
+      for (let k = 0; k < 3000; k++) {
+        one.step();
+        two.step();
+        if (!sameBits(one, two)) differences++;
+        events[0]?.push(...one.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+        events[1]?.push(...two.sim.takeEvents().map((e) => `${String(e.timeS)} ${e.droneId} ${e.kind}`));
+      }
+      expect(differences).toBe(0);
+      expect(events[1]).toEqual(events[0]);
+      const kinds = new Set(events[0]?.map((e) => e.split(' ')[2]));
+      expect([...kinds].sort()).toEqual(['battery-empty', 'takeoff', 'touchdown']);
+      expect(two.shares().byWorkers).toBeGreaterThan(0);
+    } finally {
+      for (const s of [one, two]) s.dispose();
     }
-    expect(differences).toBe(0);
-    expect(events[1]).toEqual(events[0]);
-    const kinds = new Set(events[0]?.map((e) => e.split(' ')[2]));
-    expect([...kinds].sort()).toEqual(['battery-empty', 'takeoff', 'touchdown']);
-    expect(two.shares().byWorkers).toBeGreaterThan(0);
-    for (const s of [one, two]) s.dispose();
   });
 
   it('the headless simulator on 2 threads answers and flies as on one, across a scene reload', async () => {
@@ -200,5 +228,71 @@ describe('a run on several threads', () => {
     single.advance(1);
     expect(single.sim.drones[0]?.z ?? 0).toBeGreaterThan(0.1);
     single.dispose();
+  });
+
+  it('a shard worker started after its simulation ended returns at once', async () => {
+    // The simulation wrote EXIT_GENERATION before this worker loaded: it must not wait for a step.
+    const parsed = parseScene(JSON.parse(lineScene(2, 2)));
+    if (!parsed.ok) throw new Error('line scene');
+    const control = new SharedArrayBuffer(CONTROL_BYTES);
+    const block = new Int32Array(control);
+    Atomics.store(block, GENERATION, EXIT_GENERATION);
+    const workerData: ShardWorkerData = {
+      worker: 0,
+      control,
+      fleet: new SharedArrayBuffer(fleetStorageBytes(2)),
+      airframes: parsed.value.drones.map((d) => d.airframe),
+      gravityMps2: parsed.value.physics.gravityMps2,
+      physicsStepS: 0.001,
+      chunkDrones: 1,
+      spinChecks: 0,
+      failedIndex: FAILED,
+      readyIndex: READY,
+    };
+    const entry = workerEntry(
+      new URL('../../src/node/shards/shardedSimulation.ts', import.meta.url).href,
+      'shardWorker',
+    );
+    const worker = new Worker(entry, { workerData });
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    try {
+      const ended = await new Promise<string>((resolve) => {
+        timer = setTimeout(() => resolve('still running after 20 s'), 20_000);
+        worker.once('exit', (code) => resolve(`exited ${String(code)}`));
+        worker.once('error', (error) => resolve(String(error)));
+      });
+      expect(ended).toBe('exited 0');
+      expect(Atomics.load(block, FAILED)).toBe(0);
+    } finally {
+      clearTimeout(timer);
+      await worker.terminate();
+    }
+  });
+
+  it('fails for good when a step throws on the simulation thread while the workers may be busy', () => {
+    const parsed = parseScene(JSON.parse(lineScene(16, 2)));
+    if (!parsed.ok) throw new Error('line scene');
+    const two = createShardedSimulation(parsed.value, {}, { threads: 2, chunkDrones: 1 });
+    try {
+      const integrate = vi.spyOn(two.sim, 'stepIntegrate').mockImplementation(() => {
+        throw new Error('boom');
+      });
+      let thrown: unknown;
+      // The simulation's thread takes a chunk in almost every step; a few tries make sure.
+      for (let k = 0; k < 100 && thrown === undefined; k++) {
+        try {
+          two.step();
+        } catch (error) {
+          thrown = error;
+        }
+      }
+      expect(String(thrown)).toMatch(/a step failed on the simulation's thread: Error: boom/);
+      integrate.mockRestore();
+      // No step after it: the workers may still be writing the failed step's drones.
+      expect(() => two.step()).toThrow(/the sharded simulation failed/);
+      expect(() => two.advance(0.1)).toThrow(/the sharded simulation failed/);
+    } finally {
+      two.dispose();
+    }
   });
 });

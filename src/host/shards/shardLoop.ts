@@ -6,7 +6,7 @@
  * motor times, accelerations, reports) until none is left (protocol.ts). Returns when the generation
  * becomes `EXIT_GENERATION`. Only `Atomics` and `SharedArrayBuffer`: no host API.
  */
-import { FleetShard, type Airframe } from '../../core/index.ts';
+import { FleetShard, fleetStorageBytes, type Airframe } from '../../core/index.ts';
 import {
   CONTROL_BYTES,
   DONE,
@@ -37,17 +37,20 @@ export function runShard(data: ShardWorkerData, log: (line: string) => void): vo
     const size = data.chunkDrones;
     const chunks = Math.ceil(count / size);
     let seen = Atomics.load(control, GENERATION);
+    // Ended before this worker started: no generation change is coming to wake a wait.
+    if (seen === EXIT_GENERATION) return;
     Atomics.add(control, READY, 1);
     Atomics.notify(control, READY);
     for (;;) {
       let generation = Atomics.load(control, GENERATION);
       for (let i = 0; i < data.spinChecks && generation === seen; i++)
         generation = Atomics.load(control, GENERATION);
+      // Before every wait: the exit is the last change the generation makes.
+      if (generation === EXIT_GENERATION) return;
       if (generation === seen) {
         Atomics.wait(control, GENERATION, seen);
         continue;
       }
-      if (generation === EXIT_GENERATION) return;
       seen = generation;
       for (
         let c = takeChunk(control, generation, chunks);
@@ -73,9 +76,19 @@ export function shardDataProblem(value: unknown): string | undefined {
   if (!(v['control'] instanceof SharedArrayBuffer) || !(v['fleet'] instanceof SharedArrayBuffer))
     return 'control and fleet must be SharedArrayBuffers';
   if (v['control'].byteLength < CONTROL_BYTES) return 'control is smaller than a control block';
-  if (!Array.isArray(v['airframes'])) return 'airframes must be an array';
+  const airframes: unknown = v['airframes'];
+  if (!Array.isArray(airframes)) return 'airframes must be an array';
+  if (!(airframes as unknown[]).every((a) => typeof a === 'object' && a !== null && !Array.isArray(a)))
+    return 'airframes must be an array of objects';
+  if (fleetStorageBytes(airframes.length) !== v['fleet'].byteLength)
+    return `airframes must be one per drone of the fleet: ${String(airframes.length)} airframes for a fleet of ${String(v['fleet'].byteLength)} bytes`;
   for (const key of ['worker', 'gravityMps2', 'physicsStepS', 'chunkDrones', 'spinChecks'] as const)
     if (typeof v[key] !== 'number' || !Number.isFinite(v[key])) return `${key} must be a finite number`;
+  if (!((v['physicsStepS'] as number) > 0)) return 'physicsStepS must be a positive number of seconds';
+  for (const key of ['worker', 'spinChecks'] as const) {
+    const n = v[key] as number;
+    if (!Number.isInteger(n) || n < 0) return `${key} must be a whole number ≥ 0`;
+  }
   const chunkDrones = v['chunkDrones'] as number;
   if (!Number.isInteger(chunkDrones) || chunkDrones < 1) return 'chunkDrones must be a whole number ≥ 1';
   return undefined;
