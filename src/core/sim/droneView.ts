@@ -1,10 +1,10 @@
 /**
  * What hosts and library users read of one drone of a running simulation: a live, read-only view that
- * reads the drone when asked (nothing is copied, so packing a snapshot of many drones allocates
- * nothing). SI units; positions and velocities world ENU, attitude body FLU → world ENU.
+ * reads the drone when asked (only the setpoint is copied, into one object per view, so packing a
+ * snapshot of many drones allocates nothing). SI units; positions and velocities world ENU, attitude body FLU → world ENU.
  */
 import type { EulerZyx } from '../math/quaternion.ts';
-import type { CommandSetpoint } from '../tasks/setpoint.ts';
+import { copyCommandSetpoint, createPlainSetpoint, type CommandSetpoint } from '../tasks/setpoint.ts';
 import type { Airframe } from '../vehicle/airframe.ts';
 import { PX, PY, PZ, type StateView } from '../vehicle/state.ts';
 import type { CommandQueue } from '../tasks/queue.ts';
@@ -40,7 +40,8 @@ export interface DroneView {
   readonly formationId: string | undefined;
   /**
    * What the command layer asks of the controller now (world ENU, SI; yaw unwrapped): the target the
-   * running task flies to, its speed limit, the sticks of `rc`. Read-only and live.
+   * running task flies to, its speed limit, the sticks of `rc`. A plain object of the named fields
+   * (spread, JSON and structured clones keep them all), refreshed each time it is read: read it at once.
    */
   readonly setpoint: Readonly<CommandSetpoint>;
   /** The controller kind flying the drone (`paper-table4` after a controller fault). */
@@ -53,6 +54,8 @@ export interface DroneView {
 
 /** The live view of one drone and its queue; `surfaceBelow` is the simulation's surface query. */
 export class LiveDroneView implements DroneView {
+  /** The copy `setpoint` refreshes and hands out (one per view, so reading it allocates nothing). */
+  readonly #setpoint = createPlainSetpoint();
   constructor(
     private readonly drone: Drone,
     private readonly queue: CommandQueue,
@@ -93,7 +96,7 @@ export class LiveDroneView implements DroneView {
     return this.queue.idle;
   }
   get setpoint(): Readonly<CommandSetpoint> {
-    return this.drone.setpoint;
+    return copyCommandSetpoint(this.drone.setpoint, this.#setpoint);
   }
   get controllerKind(): string {
     return this.drone.flight.kind;

@@ -40,14 +40,17 @@ export interface CommandSetpoint {
 }
 
 /**
- * The setpoint of one drone: its numbers in one Float64Array (`values`, in the order of the
+ * The setpoint of one drone: its numbers in one private Float64Array (`values`, in the order of the
  * interface's fields), so the control period reads two cache lines instead of a boxed number per field
  * (V8 keeps a double field of an object in a box of its own, allocated wherever the heap was when the
- * field first held a fraction).
+ * field first held a fraction). The fields are accessors: `toJSON` gives them by name; a spread or a
+ * structured clone sees `mode` and the block, so hosts hand out a copy (copyCommandSetpoint,
+ * sim/droneView.ts). TypeScript-private, not `#values`: with `#values` the control period allocated
+ * 16 bytes per call when the pure test files share a worker (tests/core/control/allocation-free.test.ts).
  */
 class BlockSetpoint implements CommandSetpoint {
   mode: 'position' | 'sticks' = 'position';
-  readonly values = new Float64Array(16);
+  private readonly values = new Float64Array(16);
   get targetX(): number {
     return this.values[0] ?? 0;
   }
@@ -144,6 +147,55 @@ class BlockSetpoint implements CommandSetpoint {
   set yawRateRadPerS(v: number) {
     this.values[15] = v;
   }
+  /** The named fields, as JSON.stringify should write them (not the block behind them). */
+  toJSON(): CommandSetpoint {
+    return copyCommandSetpoint(this, createPlainSetpoint());
+  }
+}
+
+/** A setpoint as a plain object of data fields (spreads, JSON and structured clones keep every field). */
+export function createPlainSetpoint(): CommandSetpoint {
+  return {
+    mode: 'position',
+    targetX: 0,
+    targetY: 0,
+    targetZ: 0,
+    targetYawRad: 0,
+    speedLimitMps: 0,
+    descentRateMps: 0,
+    feedForwardVelocityX: 0,
+    feedForwardVelocityY: 0,
+    feedForwardVelocityZ: 0,
+    feedForwardAccelerationX: 0,
+    feedForwardAccelerationY: 0,
+    feedForwardAccelerationZ: 0,
+    stickForwardMps: 0,
+    stickLeftMps: 0,
+    stickUpMps: 0,
+    yawRateRadPerS: 0,
+  };
+}
+
+/** Copies every field of `from` into `into` (allocates nothing) and returns `into`. */
+export function copyCommandSetpoint(from: Readonly<CommandSetpoint>, into: CommandSetpoint): CommandSetpoint {
+  into.mode = from.mode;
+  into.targetX = from.targetX;
+  into.targetY = from.targetY;
+  into.targetZ = from.targetZ;
+  into.targetYawRad = from.targetYawRad;
+  into.speedLimitMps = from.speedLimitMps;
+  into.descentRateMps = from.descentRateMps;
+  into.feedForwardVelocityX = from.feedForwardVelocityX;
+  into.feedForwardVelocityY = from.feedForwardVelocityY;
+  into.feedForwardVelocityZ = from.feedForwardVelocityZ;
+  into.feedForwardAccelerationX = from.feedForwardAccelerationX;
+  into.feedForwardAccelerationY = from.feedForwardAccelerationY;
+  into.feedForwardAccelerationZ = from.feedForwardAccelerationZ;
+  into.stickForwardMps = from.stickForwardMps;
+  into.stickLeftMps = from.stickLeftMps;
+  into.stickUpMps = from.stickUpMps;
+  into.yawRateRadPerS = from.yawRateRadPerS;
+  return into;
 }
 
 /** A setpoint holding the origin, heading east, at 1 m/s (the drone overwrites it before flying). */

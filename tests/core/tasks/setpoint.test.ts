@@ -1,6 +1,7 @@
 /** tasks/setpoint.ts: the command setpoint's fields, each its own number in the block behind them. */
 import { describe, expect, it } from 'vitest';
 import { createCommandSetpoint, type CommandSetpoint } from '../../../src/core/tasks/setpoint.ts';
+import { command, simOf } from '../../support/sim.ts';
 
 type NumberField = Exclude<keyof CommandSetpoint, 'mode'>;
 const FIELDS: readonly NumberField[] = [
@@ -38,5 +39,30 @@ describe('command setpoint', () => {
     expect(sp.mode).toBe('sticks');
     const other = createCommandSetpoint();
     for (const f of FIELDS) expect(other[f]).toBe(f === 'speedLimitMps' ? 1 : 0);
+  });
+
+  it('writes its named fields to JSON, not the block behind them', () => {
+    const sp = createCommandSetpoint();
+    sp.targetX = 1.25;
+    const json = JSON.parse(JSON.stringify(sp)) as Record<string, unknown>;
+    expect(Object.keys(json).sort()).toEqual(['mode', ...FIELDS].sort());
+    expect(json['targetX']).toBe(1.25);
+    expect(json['speedLimitMps']).toBe(1);
+  });
+
+  it("a DroneView's setpoint spreads, serialises and clones with every named field", () => {
+    const sim = simOf('default');
+    const view = sim.drones[0];
+    if (view === undefined) throw new Error('no drone');
+    expect(command(sim, 'takeoff')).toBe('ok');
+    sim.submit('forward 100');
+    sim.step();
+    const sp = view.setpoint;
+    const expected = Object.fromEntries([['mode', sp.mode], ...FIELDS.map((f) => [f, sp[f]])]);
+    expect(sp.targetX).not.toBe(0);
+    expect({ ...sp }).toEqual(expected);
+    expect(JSON.parse(JSON.stringify(sp))).toEqual(expected);
+    expect(structuredClone(sp)).toEqual(expected);
+    expect(Object.keys(sp)).not.toContain('values');
   });
 });
