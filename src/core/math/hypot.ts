@@ -3,11 +3,13 @@
  * the largest, a compensated (Kahan) sum, then √ × the largest), without its per-call cost: V8's
  * `Math.hypot` is a builtin that boxes its arguments and allocates an array of their magnitudes on
  * every call, which the control period made several times per drone. The first term's compensation
- * is always 0, so two terms need none. tests/core/math/hypot.test.ts checks the bits against
- * `Math.hypot`.
+ * is always 0, so two terms need none. The bits equal `Math.hypot`'s in V8 (Node, Chromium) only:
+ * other engines' `Math.hypot` (SpiderMonkey, JavaScriptCore) use other algorithms and may differ in
+ * the last bit, while these functions use only + − × ÷ and √, so they give the same results in every
+ * engine. tests/core/math/hypot.test.ts checks the bits against Node's `Math.hypot`.
  */
 
-/** `Math.hypot(x, y)`, bit for bit. */
+/** `Math.hypot(x, y)`, bit for bit as V8 computes it; the same in every engine. */
 export function hypot2(x: number, y: number): number {
   const a = Math.abs(x);
   const b = Math.abs(y);
@@ -20,7 +22,7 @@ export function hypot2(x: number, y: number): number {
   return Math.sqrt(na * na + nb * nb) * max;
 }
 
-/** `Math.hypot(x, y, z)`, bit for bit. */
+/** `Math.hypot(x, y, z)`, bit for bit as V8 computes it; the same in every engine. */
 export function hypot3(x: number, y: number, z: number): number {
   const a = Math.abs(x);
   const b = Math.abs(y);
