@@ -5,15 +5,17 @@
  * free-core model is S + P / cores + E.
  */
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { readTimeline, summarizeTimeline } from '../../../bench/sweepTimeline.ts';
+import { LIB_BIN, acquire } from '../../support/lock.ts';
 import type { TimelineLine } from '../../../src/node/sweep/timeline.ts';
 import { ROOT, SMALL_PLAN } from './helpers.ts';
 
 let dir = '';
+let release = (): void => undefined;
 
 function run(command: string, args: readonly string[], env: Record<string, string> = {}): void {
   const done = spawnSync(command, args, { cwd: ROOT, encoding: 'utf8', env: { ...process.env, ...env } });
@@ -21,11 +23,24 @@ function run(command: string, args: readonly string[], env: Record<string, strin
     throw new Error(`${command} ${args.join(' ')}: exit ${String(done.status)}\n${done.stderr}`);
 }
 
-beforeAll(() => {
+// `npm test` builds lib/bin/ first: build it only when missing. The lock is held for the file (a few
+// seconds of small sweeps), so no other test's `npm run quadsim` rewrites a chunk these CLIs load.
+beforeAll(async () => {
   dir = mkdtempSync(join(tmpdir(), 'quadsim-timeline-'));
-  run(resolve(ROOT, 'node_modules/.bin/vite'), ['build', '--config', 'vite.cli.config.ts']);
+  release = await acquire(LIB_BIN, 120_000);
+  try {
+    if (!existsSync(resolve(ROOT, 'lib/bin/quadsim.js')))
+      run(resolve(ROOT, 'node_modules/.bin/vite'), ['build', '--config', 'vite.cli.config.ts']);
+  } catch (e) {
+    release();
+    release = (): void => undefined;
+    throw e;
+  }
 }, 300_000);
-afterAll(() => rmSync(dir, { recursive: true, force: true }));
+afterAll(() => {
+  rmSync(dir, { recursive: true, force: true });
+  release();
+});
 
 const sweep = (out: string): string[] => [
   'lib/bin/quadsim.js',
