@@ -53,7 +53,7 @@ function serverPid(root: number): number | undefined {
 describe.skipIf(process.platform !== 'linux')('npm run quadsim -- serve and Ctrl-C', () => {
   // `npm run quadsim` rebuilds lib/bin/ (prequadsim): not while another test's CLI runs from it.
   let release = (): void => undefined;
-  beforeAll(async () => void (release = await acquire(LIB_BIN)), 600_000);
+  beforeAll(async () => void (release = await acquire(LIB_BIN, 240_000)), 300_000);
   afterAll(() => release());
 
   it('a server frozen when the process group gets SIGINT still prints "stopped" and ends', async () => {

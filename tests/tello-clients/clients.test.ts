@@ -311,35 +311,42 @@ describe.skipIf(SKIP !== undefined)(
       const {
         server,
         flight: { run, result, why },
-      } = await exclusive(LIB_BIN, async () => {
-        // The README's command line, stopped as the README's user stops it: Ctrl-C.
-        const server = NsProcess.spawn([
-          'npm',
-          'run',
-          '--silent',
-          'quadsim',
-          '--',
-          'serve',
-          'scenes/tello.json',
-          '--address',
-          `alpha=${droneIp(1)}`,
-        ]);
-        const ready = (): Promise<string> =>
-          server.line(
-            (l) => l.startsWith(`alpha: udp ${droneIp(1)}:8889`),
-            // `npm run quadsim` bundles the CLI first (prequadsim: npm run build:cli), seconds on a loaded 2-core machine.
-            120_000,
-            'quadsim serve listening',
-          );
-        return { server, flight: await flyClient(python, server, 'connect.py', [droneIp(1)], 60_000, ready) };
-      });
+      } = await exclusive(
+        LIB_BIN,
+        async () => {
+          // The README's command line, stopped as the README's user stops it: Ctrl-C.
+          const server = NsProcess.spawn([
+            'npm',
+            'run',
+            '--silent',
+            'quadsim',
+            '--',
+            'serve',
+            'scenes/tello.json',
+            '--address',
+            `alpha=${droneIp(1)}`,
+          ]);
+          const ready = (): Promise<string> =>
+            server.line(
+              (l) => l.startsWith(`alpha: udp ${droneIp(1)}:8889`),
+              // `npm run quadsim` bundles the CLI first (prequadsim: npm run build:cli), seconds on a loaded 2-core machine.
+              120_000,
+              'quadsim serve listening',
+            );
+          return {
+            server,
+            flight: await flyClient(python, server, 'connect.py', [droneIp(1)], 60_000, ready),
+          };
+        },
+        60_000,
+      ); // waits 60 s at most for the lock: inside the test's 260 s with the 120 + 60 s above
       expect(run.code, why).toBe(0);
       expect(result['sent'], why).toEqual(['command', 'battery?', 'tof?']);
       expect(result['query_battery'], why).toBeGreaterThanOrEqual(90);
       expect(result['query_distance_tof'], why).toBe(10); // 100mm on the ground
       expect(result['get_height'], why).toBe(0);
       expect(server.out, server.tail()).toContain('stopped');
-    }, 200_000);
+    }, 260_000);
 
     it('`quadsim serve --video`: djitellopy streamon, get_frame_read gives 960×720 frames that follow the drone', async () => {
       ensureBuild(); // the renderer is the built page's video.html

@@ -7,7 +7,7 @@
  * one fails the test, it never skips.
  */
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -15,7 +15,6 @@ import { LIB_BIN, acquire } from '../../support/lock.ts';
 import { ROOT, SMALL_PLAN } from './helpers.ts';
 
 let dir = '';
-let release = (): void => undefined;
 
 function run(command: string, args: readonly string[]): string {
   const done = spawnSync(command, args, {
@@ -29,15 +28,20 @@ function run(command: string, args: readonly string[]): string {
 }
 
 beforeAll(async () => {
-  release = await acquire(LIB_BIN); // no other test rebuilds lib/bin/ under the Ray tasks
   dir = mkdtempSync(join(tmpdir(), 'quadsim-ray-'));
-  run(resolve(ROOT, 'node_modules/.bin/vite'), ['build', '--config', 'vite.cli.config.ts']); // Ray tasks run the built CLI
   run('bash', ['scripts/setup-python.sh', '--ray']);
+  // Ray tasks run the built CLI: `npm test` builds it first; build it only when missing, holding the
+  // lock for the build alone (the Ray runs take minutes, longer than other files wait for the lock;
+  // their rebuilds write the same bytes).
+  const release = await acquire(LIB_BIN, 120_000);
+  try {
+    if (!existsSync(resolve(ROOT, 'lib/bin/quadsim.js')))
+      run(resolve(ROOT, 'node_modules/.bin/vite'), ['build', '--config', 'vite.cli.config.ts']);
+  } finally {
+    release();
+  }
 }, 300_000);
-afterAll(() => {
-  rmSync(dir, { recursive: true, force: true });
-  release();
-});
+afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 describe('sweeps on Ray', () => {
   it('scripts/sweep-ray.py on a local two-CPU head node gives the local sweep’s bytes', () => {
