@@ -1,9 +1,11 @@
 /**
  * The control period allocates nothing in steady flight (issue 11): the paper's cascade through the
- * drone's FlightControl (setpoint copy, heading, the guarded controller call, the output checks), and
- * a straight move's task. Measured as the heap's growth over many periods (no GC can hide it: a window
- * in which the heap shrank is dropped); the old code allocated about 950 bytes per drone and period.
+ * drone's FlightControl (setpoint copy, heading, the guarded controller call, the output checks); the
+ * tasks that write the setpoint are not measured here. Measured as the heap's growth over many periods
+ * (no GC can hide it: a window during which V8 ran a collection, as its GCProfiler reports, is
+ * dropped); the old code allocated about 950 bytes per drone and period.
  */
+import { GCProfiler } from 'node:v8';
 import { describe, expect, it } from 'vitest';
 import { CascadeController } from '../../../src/core/control/cascade.ts';
 import { FlightControl } from '../../../src/core/sim/flightControl.ts';
@@ -12,16 +14,23 @@ import { APC_450_AIRFRAME } from '../../../src/core/vehicle/airframe.ts';
 import { buildVehicleModel, hoverRotorSpeedRadPerS } from '../../../src/core/vehicle/model.ts';
 import { initialState, ROTOR0, STATE_SIZE } from '../../../src/core/vehicle/state.ts';
 
-/** Fewest bytes the heap grew by over `periods` calls of `run`, over windows without a GC. */
+/**
+ * Fewest bytes the heap grew by over `periods` calls of `run`, over windows during which no GC ran
+ * (a collection frees what the window allocated, so its heap growth would understate it).
+ */
 function bytesPer(run: (i: number) => void, periods: number): number {
   for (let i = 0; i < 20_000; i++) run(i); // warm-up: every function optimised
   let best = Infinity;
-  for (let window = 0; window < 8; window++) {
+  for (let window = 0; window < 16; window++) {
+    const gcs = new GCProfiler();
+    gcs.start();
     const before = process.memoryUsage().heapUsed;
     for (let i = 0; i < periods; i++) run(i);
     const grown = process.memoryUsage().heapUsed - before;
-    if (grown >= 0) best = Math.min(best, grown);
+    const collected = gcs.stop().statistics.length > 0;
+    if (!collected && grown >= 0) best = Math.min(best, grown);
   }
+  if (best === Infinity) throw new Error('a GC ran during every window: no window measures the heap');
   return best / periods;
 }
 
