@@ -22,11 +22,17 @@ export default async function setup(project: TestProject): Promise<() => Promise
   const served = await serveDist();
   console.log(`[e2e] serving dist/ at ${served.url}`);
   project.provide('baseUrl', served.url);
-  const browser = await chromium.launchServer({
-    executablePath: CHROMIUM,
-    headless: true,
-    args: CHROMIUM_ARGS,
-  });
+  let browser: Awaited<ReturnType<typeof chromium.launchServer>>;
+  try {
+    browser = await chromium.launchServer({
+      executablePath: CHROMIUM,
+      headless: true,
+      args: CHROMIUM_ARGS,
+    });
+  } catch (e) {
+    await served.close(); // else the preview server keeps the run from ending
+    throw e;
+  }
   project.provide('chromiumWsEndpoint', browser.wsEndpoint());
   return async () => {
     await browser.close();
