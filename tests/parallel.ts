@@ -16,16 +16,20 @@ function run(script: string): Promise<boolean> {
     const t0 = performance.now();
     const child = spawn('npm', ['run', '--silent', script], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
+    let done = false;
+    const finish = (ok: boolean, why: string): void => {
+      if (done) return; // a failed spawn may be followed by 'close'
+      done = true;
+      const s = ((performance.now() - t0) / 1000).toFixed(1);
+      process.stdout.write(`> ${script}: ${ok ? 'ok' : `failed (${why})`} in ${s} s\n${out}`);
+      resolve(ok);
+    };
     child.stdout.on('data', (d: Buffer) => (out += d.toString()));
     child.stderr.on('data', (d: Buffer) => (out += d.toString()));
-    child.on('close', (code, signal) => {
-      const s = ((performance.now() - t0) / 1000).toFixed(1);
-      const ok = code === 0;
-      process.stdout.write(
-        `> ${script}: ${ok ? 'ok' : `failed (${signal ?? `exit ${String(code)}`})`} in ${s} s\n${out}`,
-      );
-      resolve(ok);
-    });
+    // Without a handler, a failed spawn (npm not found, too many processes) would throw here and end
+    // the runner with the other scripts' output unprinted.
+    child.on('error', (e) => finish(false, e.message));
+    child.on('close', (code, signal) => finish(code === 0, signal ?? `exit ${String(code)}`));
   });
 }
 
