@@ -11,7 +11,7 @@ const JOULES_PER_WH = 3600;
 
 /**
  * One drone's battery: energy left, J, drained every physics step (see the module comment) by
- * `drainBatteries`. The energy lives in the fleet's `batteryEnergyJ` (`cell` is the drone's view of it).
+ * `drainBattery`. The energy lives in the fleet's `batteryEnergyJ` (`cell` is the drone's view of it).
  */
 export class Battery {
   readonly capacityJ: number;
@@ -40,15 +40,6 @@ export class Battery {
   get empty(): boolean {
     return this.energyJ <= 0;
   }
-}
-
-/**
- * Draws each integrated drone's energy (of drones [fromDrone, toDrone), default all) for the step of
- * `dtS` seconds just taken (`drainBattery`). Reads and writes only those drones' slices of the fleet.
- */
-export function drainBatteries(fleet: Fleet, dtS: number, fromDrone = 0, toDrone = fleet.count): void {
-  const end = toDrone < fleet.count ? toDrone : fleet.count;
-  for (let d = fromDrone; d < end; d++) if (fleet.integrate[d] === 1) drainBattery(fleet, d, dtS);
 }
 
 /**
