@@ -16,29 +16,28 @@ export interface EulerZyx {
   yaw: number;
 }
 
-/**
- * ZYX Euler angles (rad, see EulerZyx) of the attitude quaternion (w, x, y, z), body FLU → world ENU,
- * stored at `offset` of `q` (a state vector with `QW`, or a quaternion at 0). Writes and returns `out`.
- */
-export function eulerFromQuaternion(q: ArrayLike<number>, offset: number, out: EulerZyx): EulerZyx {
-  const w = q[offset] ?? 1;
-  const x = q[offset + 1] ?? 0;
-  const y = q[offset + 2] ?? 0;
-  const z = q[offset + 3] ?? 0;
-  const sinPitch = 2 * (w * y - x * z);
-  out.roll = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  out.pitch = Math.asin(sinPitch > 1 ? 1 : sinPitch < -1 ? -1 : sinPitch);
-  out.yaw = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  return out;
-}
-
 /** Where `eulerFromQuaternionInto` writes roll, pitch and yaw, rad. */
 export const EULER_ROLL = 0;
 export const EULER_PITCH = 1;
 export const EULER_YAW = 2;
 
+const _euler = new Float64Array(3);
+
 /**
- * `eulerFromQuaternion` (the same expressions, the same bits) writing roll, pitch and yaw (rad) at
+ * ZYX Euler angles (rad, see EulerZyx) of the attitude quaternion (w, x, y, z), body FLU → world ENU,
+ * stored at `offset` of `q` (a state vector with `QW`, or a quaternion at 0). Writes and returns `out`
+ * (through `eulerFromQuaternionInto`: the same bits).
+ */
+export function eulerFromQuaternion(q: ArrayLike<number>, offset: number, out: EulerZyx): EulerZyx {
+  eulerFromQuaternionInto(q, offset, _euler, 0);
+  out.roll = _euler[EULER_ROLL] ?? 0;
+  out.pitch = _euler[EULER_PITCH] ?? 0;
+  out.yaw = _euler[EULER_YAW] ?? 0;
+  return out;
+}
+
+/**
+ * The ZYX Euler angles of `eulerFromQuaternion` writing roll, pitch and yaw (rad) at
  * `out[o + EULER_ROLL]`, `[o + EULER_PITCH]`, `[o + EULER_YAW]`.
  */
 export function eulerFromQuaternionInto(
@@ -57,7 +56,10 @@ export function eulerFromQuaternionInto(
   out[o + EULER_YAW] = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
 }
 
-/** The yaw of `eulerFromQuaternion` alone (the same expression, the same bits), rad. */
+/**
+ * The yaw of `eulerFromQuaternionInto` alone (the same expression, the same bits), rad: its own copy
+ * of the expression, so the heading costs one atan2, not three.
+ */
 export function yawFromQuaternion(q: ArrayLike<number>, offset: number): number {
   const w = q[offset] ?? 1;
   const x = q[offset + 1] ?? 0;
