@@ -10,7 +10,9 @@ mark('worker: modules loaded');
 
 export default function runBatch({ plan, specs }: WorkerBatch): RunResult[] {
   mark('worker: batch received');
-  const results = specs.map((spec) => executeRun(plan, spec));
-  flushTimeline();
-  return results;
+  try {
+    return specs.map((spec) => executeRun(plan, spec));
+  } finally {
+    flushTimeline(); // also when a run throws: the marks of the runs before it are kept
+  }
 }
