@@ -294,9 +294,10 @@ export class Simulation {
   /**
    * Phase 2 of a step: drones [fromDrone, toDrone)'s own share of it, in scene order (`stepDrones`,
    * sim/droneSteps.ts): which are integrated, the RK4 integration (`integrateFleet`), the batteries,
-   * motor times, accelerations and what each has to report to `stepEnd`. It reads and writes nothing but those drones' slices of the fleet's buffers, so a host
-   * may split [0, drones.length) into disjoint ranges and integrate them in any order or on other
-   * threads that attach the same shared buffers (`SimulationOptions.fleetBuffer`), bit-identically.
+   * motor times, accelerations and what each has to report to `stepEnd`. It reads and writes nothing
+   * but those drones' slices of the fleet's buffers, so a host may split [0, drones.length) into
+   * disjoint ranges and integrate them in any order or on other threads that attach the same shared
+   * buffers (`SimulationOptions.fleetBuffer`), bit-identically.
    */
   stepIntegrate(fromDrone: number, toDrone: number): void {
     this.physics.integrate(fromDrone, toDrone);
