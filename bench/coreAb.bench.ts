@@ -12,11 +12,11 @@
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import * as Current from '../src/core/index.ts';
+import { sceneWith, type Features } from './benchScene.ts';
 import { Floor } from './floor.ts';
 
 type Core = typeof Current;
 type Sim = InstanceType<Core['Simulation']>;
-type Features = 'all' | 'floor';
 
 const arg = (name: string, fallback: string): string => {
   const at = process.argv.indexOf(name);
@@ -30,42 +30,8 @@ const counts = arg('--drones', '1,100,1000').split(',').map(Number);
 const rounds = Number(arg('--rounds', '4'));
 const dt = 0.001;
 
-/** `npm run bench`'s scene (bench/core.bench.ts): a grid of drones, 100 obstacles when all on. */
-function sceneWith(count: number, features: Features): unknown {
-  const side = Math.ceil(Math.sqrt(count));
-  const drones = Array.from({ length: count }, (_, i) => ({
-    id: `d${String(i)}`,
-    position: { x: (i % side) * 2, y: Math.floor(i / side) * 2, z: 5 },
-    overrides:
-      features === 'all'
-        ? { batteryWh: 10000 }
-        : { batteryWh: 10000, sideThrustScale: 0, motorTimeConstantS: 0 },
-    controller: { kind: 'paper-table4' },
-  }));
-  const obstacles = Array.from({ length: 100 }, (_, i) => {
-    const x = ((i * 7) % side) * 2 + 1;
-    const y = ((i * 13) % side) * 2 + 1;
-    return i % 2 === 0
-      ? { kind: 'cylinder', position: { x, y, z: 0 }, radiusM: 0.15, heightM: 3 }
-      : { kind: 'box', position: { x, y, z: 0 }, size: { x: 0.3, y: 0.3, z: 2 }, yawDeg: 30 };
-  });
-  return {
-    metadata: { name: `ab-${String(count)}` },
-    environment: {
-      temperatureC: 25,
-      pressureKPa: 101.325,
-      wind:
-        features === 'all'
-          ? { speedMps: 4, fromDeg: 270, turbulence: { intensityMps: 0.5 } }
-          : { speedMps: 0, fromDeg: 0 },
-    },
-    initial: features === 'all' ? { drones, obstacles } : { drones },
-    weather: { kind: 'clear' },
-  };
-}
-
 function build(core: Core, count: number, features: Features): Sim {
-  const parsed = core.parseScene(sceneWith(count, features));
+  const parsed = core.parseScene(sceneWith(count, features === 'all' ? 100 : 0, 'paper-table4', features));
   if (!parsed.ok) throw new Error(parsed.error.map((p) => `${p.path}: ${p.message}`).join('\n'));
   const sim = new core.Simulation(parsed.value);
   sim.submit('all: forward 300');
