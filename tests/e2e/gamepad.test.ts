@@ -40,6 +40,8 @@ const drone = (): Promise<{
   y: number;
   z: number;
   yawDeg: number;
+  yawRateRadPerS: number;
+  speedMps: number;
   mode: string;
   target: number[];
 }> =>
@@ -51,6 +53,8 @@ const drone = (): Promise<{
       y: d.position[1],
       z: d.position[2],
       yawDeg: d.attitudeDeg.yaw,
+      yawRateRadPerS: d.bodyRatesRadPerS[2],
+      speedMps: Math.hypot(...d.velocity),
       mode: d.target.mode,
       target: [...d.target.positionM],
     };
@@ -93,9 +97,18 @@ describe('gamepad (mode 2)', () => {
   });
 
   it('right stick up flies forward along the heading; centred sticks hold the point it was at', async () => {
-    const start = await drone();
+    // The turn above overshoots its hold heading and comes back (about 10° here): "the heading" is
+    // the one the drone rests at, so start from a hover that has stopped turning and moving.
+    const start = await pollUntil(
+      drone,
+      (d) => Math.abs(d.yawRateRadPerS) < 0.01 && d.speedMps < 0.05,
+      60_000,
+    );
+    expect(Math.abs(start.yawRateRadPerS)).toBeLessThan(0.01);
     await push([0, 0, 0, -1], 'rc 0 100 0 0', 1);
     const released = await drone();
+    // Flying forward does not turn it.
+    expect(Math.abs(released.yawDeg - start.yawDeg)).toBeLessThan(2);
     const heading = (start.yawDeg * Math.PI) / 180;
     const dx = released.x - start.x;
     const dy = released.y - start.y;
@@ -111,7 +124,7 @@ describe('gamepad (mode 2)', () => {
     const held = await drone();
     await page.evaluate(() => (window as QuadsimWindow).quadsim?.setSpeed(1));
     console.info(
-      `gamepad: forward ${along.toFixed(2)} m (across ${across.toFixed(3)} m), ${Math.hypot(held.x - (target[0] ?? 0), held.y - (target[1] ?? 0)).toFixed(3)} m from the hold point 20 s later`,
+      `gamepad: forward ${along.toFixed(2)} m (across ${across.toFixed(3)} m, heading ${start.yawDeg.toFixed(1)}° → ${released.yawDeg.toFixed(1)}°), ${Math.hypot(held.x - (target[0] ?? 0), held.y - (target[1] ?? 0)).toFixed(3)} m from the hold point 20 s later`,
     );
     expect(held.target).toEqual(target);
     expect(Math.hypot(held.x - (target[0] ?? 0), held.y - (target[1] ?? 0))).toBeLessThan(0.1);
