@@ -3,9 +3,10 @@
  * The shape is checked by the schema; the kind and its gains by `checkControllers` against the kinds
  * the loader knows (the built-ins and any a host registers), so a user kind loads like a built-in.
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { BUILT_IN_CONTROLLERS, DEFAULT_CONTROLLER_KIND } from '../control/builtins.ts';
 import { checkGains, type ControllerRegistry } from '../control/kinds.ts';
+import { described } from './fields.ts';
 import type { SceneController, SceneProblem } from './scene.ts';
 
 /** The built-in kinds and their gains, for the schema's documentation. */
@@ -19,23 +20,25 @@ function builtInsDescription(): string {
   return kinds.join('. ');
 }
 
-export const controllerSchema = z
-  .strictObject({
-    kind: z
-      .string()
-      .regex(/^[a-z][a-z0-9-]{0,63}$/, {
-        error: 'expected a controller kind: a lowercase letter then [a-z0-9-], ≤ 64 characters',
-      })
-      .describe(
+export const controllerSchema = described(
+  z.strictObject({
+    kind: z.optional(
+      described(
+        z.string().check(
+          z.regex(/^[a-z][a-z0-9-]{0,63}$/, {
+            error: 'expected a controller kind: a lowercase letter then [a-z0-9-], ≤ 64 characters',
+          }),
+        ),
         `The controller kind: a built-in (${[...BUILT_IN_CONTROLLERS.keys()].join(', ')}) or one a host registers. Default ${DEFAULT_CONTROLLER_KIND}.`,
-      )
-      .optional(),
-    gains: z
-      .record(z.string(), z.number())
-      .optional()
-      .describe(`Gains overridden by name, in the kind's units. ${builtInsDescription()}.`),
-  })
-  .describe("The drone's flight controller (docs/control.md); default the paper's Table 4 cascade.");
+      ),
+    ),
+    gains: described(
+      z.optional(z.record(z.string(), z.number())),
+      `Gains overridden by name, in the kind's units. ${builtInsDescription()}.`,
+    ),
+  }),
+  "The drone's flight controller (docs/control.md); default the paper's Table 4 cascade.",
+);
 
 export const DEFAULT_SCENE_CONTROLLER: SceneController = { kind: DEFAULT_CONTROLLER_KIND, gains: {} };
 

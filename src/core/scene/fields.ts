@@ -1,8 +1,10 @@
 /**
- * Building blocks of the scene schema (paper §4.4): zod fields that carry their unit, a `.describe()` text
+ * Building blocks of the scene schema (paper §4.4): zod fields that carry their unit, a description
  * for the exported JSON Schema, and error messages that say what was expected and what was found.
+ * The schema is written with zod's tree-shakable `zod/mini` API: the browser's simulation worker
+ * parses scenes, and classic zod would weigh about 13 kB gzip more there (docs/benchmarks.md).
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 
 /** A short, safe rendering of any value for an error message (`-1`, `"sunny"`, `an object`, `nothing`). */
 export function describeValue(value: unknown): string {
@@ -45,6 +47,19 @@ export interface QuantitySpec {
   readonly default?: number;
 }
 
+/** What the exported JSON Schema says of a field: its description, and the default the loader applies. */
+interface FieldMeta {
+  readonly description: string;
+  readonly default?: unknown;
+}
+
+/** `schema`, described in zod's global registry (what `z.toJSONSchema` reads); returns `schema`. */
+export function described<T extends z.ZodMiniType>(schema: T, meta: FieldMeta | string): T {
+  const entry = typeof meta === 'string' ? { description: meta } : meta;
+  z.globalRegistry.add(schema, { ...z.globalRegistry.get(schema), ...entry });
+  return schema;
+}
+
 const unitSuffix = (unit: string): string => (unit === '' ? '' : ` (${unit})`);
 
 /** `[0.01, 100]`, `(0, 0.5]`, `≥ 0`, `any`. */
@@ -71,44 +86,50 @@ export function quantityMessage(spec: QuantitySpec, issue: RawIssue): string {
 }
 
 /** A numeric field with unit, range, description and (documented) default. */
-export function quantity(spec: QuantitySpec): z.ZodNumber {
+export function quantity(spec: QuantitySpec): z.ZodMiniNumber<number> {
   const error = (issue: RawIssue): string => quantityMessage(spec, issue);
-  let schema = z.number({ error });
-  if (spec.integer === true) schema = schema.int({ error });
-  if (spec.min !== undefined) {
-    schema = spec.minExclusive === true ? schema.gt(spec.min, { error }) : schema.gte(spec.min, { error });
-  }
-  if (spec.max !== undefined) schema = schema.lte(spec.max, { error });
+  const checks: z.core.$ZodCheck<number>[] = [];
+  if (spec.integer === true) checks.push(z.int({ error }));
+  if (spec.min !== undefined)
+    checks.push(spec.minExclusive === true ? z.gt(spec.min, { error }) : z.gte(spec.min, { error }));
+  if (spec.max !== undefined) checks.push(z.lte(spec.max, { error }));
+  const schema = checks.length === 0 ? z.number({ error }) : z.number({ error }).check(...checks);
   const range = rangeText(spec);
   const unit = spec.unit === '' ? '' : `, ${spec.unit}`;
   const dflt = spec.default === undefined ? '' : `; default ${spec.default}`;
-  const described = schema.describe(`${spec.description}${unit}${range === '' ? '' : ` (${range})`}${dflt}.`);
-  return spec.default === undefined ? described : described.meta({ default: spec.default });
+  const description = `${spec.description}${unit}${range === '' ? '' : ` (${range})`}${dflt}.`;
+  return described(
+    schema,
+    spec.default === undefined ? { description } : { description, default: spec.default },
+  );
 }
 
 /** A fixed-length numeric tuple (vectors such as inertia or CoG offset); every element is `element`. */
-export function numberTuple3(element: z.ZodNumber, description: string) {
+export function numberTuple3(element: z.ZodMiniNumber<number>, description: string) {
   const error = (issue: RawIssue): string =>
     `expected an array of 3 numbers, got ${describeValue(issue.input)}`;
-  return z.tuple([element, element, element], { error }).describe(description);
+  return described(z.tuple([element, element, element], { error }), description);
 }
 
 /** A string of bounded length. */
-export function text(minLength: number, maxLength: number, description: string): z.ZodString {
+export function text(minLength: number, maxLength: number, description: string): z.ZodMiniString<string> {
   const error = (issue: RawIssue): string =>
     `expected a string of ${minLength}…${maxLength} characters, got ${describeValue(issue.input)}`;
-  return z.string({ error }).min(minLength, { error }).max(maxLength, { error }).describe(description);
+  const schema = z
+    .string({ error })
+    .check(z.minLength(minLength, { error }), z.maxLength(maxLength, { error }));
+  return described(schema, description);
 }
 
 /** One of a fixed set of strings; message `expected one of clear, rain, got "sunny"`. */
-export function oneOf<const T extends readonly [string, ...string[]]>(values: T, description: string) {
+export function oneOf<const T extends readonly [string, ...string[]]>(values: T, meta: FieldMeta | string) {
   const error = (issue: RawIssue): string =>
     `expected one of ${values.join(', ')}, got ${describeValue(issue.input)}`;
-  return z.enum(values, { error }).describe(description);
+  return described(z.enum(values, { error }), meta);
 }
 
 /** An array with a bounded number of elements, e.g. `expected 1…1000 drones, got an array of 0`. */
-export function list<T extends z.ZodType>(
+export function list<T extends z.core.SomeType>(
   element: T,
   min: number,
   max: number,
@@ -117,7 +138,10 @@ export function list<T extends z.ZodType>(
 ) {
   const error = (issue: RawIssue): string =>
     `expected an array of ${min}…${max} ${noun}, got ${describeValue(issue.input)}`;
-  return z.array(element, { error }).min(min, { error }).max(max, { error }).describe(description);
+  return described(
+    z.array(element, { error }).check(z.minLength(min, { error }), z.maxLength(max, { error })),
+    description,
+  );
 }
 
 /** One horizontal world coordinate, m (±100 km). */
@@ -129,11 +153,12 @@ const worldCoordinate = (axis: string) =>
  * above the ground plane.
  */
 export function worldPoint(zDescription: string, description: string) {
-  return z
-    .strictObject({
+  return described(
+    z.strictObject({
       x: worldCoordinate('x (east)'),
       y: worldCoordinate('y (north)'),
       z: quantity({ unit: 'm', min: 0, max: 10000, description: zDescription }),
-    })
-    .describe(description);
+    }),
+    description,
+  );
 }

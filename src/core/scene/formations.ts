@@ -6,10 +6,10 @@
  * Members keep the start positions their drone entries give: the simulation assembles them into their
  * slots when the formation first moves. The cross-checks are in formationChecks.ts.
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import type { FormationShape, FormationSpec } from '../formation/types.ts';
 import { minFormationSpacingM } from '../vehicle/airframe.ts';
-import { list, oneOf, quantity, worldPoint } from './fields.ts';
+import { described, list, oneOf, quantity, worldPoint } from './fields.ts';
 import { idSchema } from './ids.ts';
 import type { SceneDrone } from './scene.ts';
 
@@ -33,16 +33,17 @@ export const SCENE_FORMATION_SHAPES = [
 const offsetAxis = (description: string) =>
   quantity({ unit: 'm', min: -10000, max: 10000, description: `Formation frame ${description}` });
 
-const offsetSchema = z
-  .strictObject({
+const offsetSchema = described(
+  z.strictObject({
     x: offsetAxis('x (forward, along the heading)'),
     y: offsetAxis('y (left)'),
     z: offsetAxis('z (up)'),
-  })
-  .describe('One slot relative to the reference point, formation frame (x forward, y left, z up), m.');
+  }),
+  'One slot relative to the reference point, formation frame (x forward, y left, z up), m.',
+);
 
-const formationSchema = z
-  .strictObject({
+const formationSchema = described(
+  z.strictObject({
     id: idSchema(
       'formation id',
       'Formation id, the command prefix of the whole formation: drone-id syntax, distinct from every drone id and formation id.',
@@ -58,34 +59,43 @@ const formationSchema = z
       SCENE_FORMATION_SHAPES,
       'Shape: line (abreast, across the heading), column (one behind the other), v, grid, circle, or offsets (explicit slots).',
     ),
-    spacingM: quantity({
-      unit: 'm',
-      min: 0,
-      minExclusive: true,
-      max: MAX_FORMATION_SPACING_M,
-      description:
-        'Distance between neighbouring slots, at least minFormationSpacingM of the members; required unless shape is offsets (there default: the least distance between two offsets)',
-    }).optional(),
-    offsets: list(
-      offsetSchema,
-      1,
-      1000,
-      'offsets',
-      'Explicit slots, one per member in member order; required if and only if shape is "offsets".',
-    ).optional(),
-    reference: worldPoint(
-      'World ENU z (up) of the reference point above the ground',
-      "Reference point of the formation, world ENU (x east, y north, z up), m; default the centroid of the members' start positions.",
-    ).optional(),
-    headingDeg: quantity({
-      unit: '°',
-      min: -360,
-      max: 360,
-      default: 0,
-      description: "Heading of the formation's x axis, counter-clockwise from east (0 = east, 90 = north)",
-    }).optional(),
-  })
-  .describe('One formation (paper §4.4): members, shape and spacing (or offsets), reference, heading.');
+    spacingM: z.optional(
+      quantity({
+        unit: 'm',
+        min: 0,
+        minExclusive: true,
+        max: MAX_FORMATION_SPACING_M,
+        description:
+          'Distance between neighbouring slots, at least minFormationSpacingM of the members; required unless shape is offsets (there default: the least distance between two offsets)',
+      }),
+    ),
+    offsets: z.optional(
+      list(
+        offsetSchema,
+        1,
+        1000,
+        'offsets',
+        'Explicit slots, one per member in member order; required if and only if shape is "offsets".',
+      ),
+    ),
+    reference: z.optional(
+      worldPoint(
+        'World ENU z (up) of the reference point above the ground',
+        "Reference point of the formation, world ENU (x east, y north, z up), m; default the centroid of the members' start positions.",
+      ),
+    ),
+    headingDeg: z.optional(
+      quantity({
+        unit: '°',
+        min: -360,
+        max: 360,
+        default: 0,
+        description: "Heading of the formation's x axis, counter-clockwise from east (0 = east, 90 = north)",
+      }),
+    ),
+  }),
+  'One formation (paper §4.4): members, shape and spacing (or offsets), reference, heading.',
+);
 
 /** `initial.formations`: at most 100 formations. */
 export const formationsSchema = list(

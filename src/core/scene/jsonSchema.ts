@@ -6,7 +6,7 @@
  * clear of obstacles, formation members / spacing / offsets, `spacingM` required unless the shape is
  * `offsets`, mission pad ids unique and pads lying on a surface) are enforced by the loader only.
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { sceneSchema } from './schema.ts';
 
 /** The JSON Schema of a scene file, as a plain JSON object. */

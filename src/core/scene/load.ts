@@ -3,7 +3,8 @@
  * JSON"): validate against `sceneSchema`, report EVERY problem with its JSON path, and resolve the
  * defaults into the typed `Scene` the simulation consumes. Never throws.
  */
-import type { z } from 'zod';
+import type { z } from 'zod/mini';
+import english from 'zod/v4/locales/en.js';
 import type { AtmosphereInput, TurbulenceSpec, WindSpec } from '../environment/types.ts';
 import { err, ok, type Result } from '../result.ts';
 import { AIRFRAMES, DEFAULT_AIRFRAME_NAME } from '../vehicle/airframe.ts';
@@ -35,6 +36,13 @@ export function jsonPath(path: readonly PropertyKey[]): string {
 
 const article = (noun: string): string => (/^[aeiou]/.test(noun) ? `an ${noun}` : `a ${noun}`);
 
+/**
+ * zod's English messages, for issues neither a field nor `contextualError` words. `zod/mini` sets no
+ * locale of its own (classic zod sets this one globally on import): asked for here, the messages are
+ * the same in every host, whatever else it imports.
+ */
+const englishMessage = english().localeError;
+
 /** Fallback messages for issues whose field declares none (objects, plain strings, …). */
 const contextualError = (issue: z.core.$ZodRawIssue): string | undefined => {
   if (issue.code === 'invalid_type') {
@@ -44,7 +52,8 @@ const contextualError = (issue: z.core.$ZodRawIssue): string | undefined => {
   if (issue.code === 'invalid_value') {
     return `expected one of ${issue.values.map((v) => JSON.stringify(v)).join(', ')}, got ${describeValue(issue.input)}`;
   }
-  return undefined;
+  const message = englishMessage(issue);
+  return typeof message === 'string' ? message : message?.message;
 };
 
 /** zod issues → scene problems; an unknown-keys issue becomes one problem per key, at the key. */

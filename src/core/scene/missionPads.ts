@@ -4,16 +4,16 @@
  * the pad frame, counter-clockwise from east). The schema of `initial.missionPads`, its cross-checks
  * (ids unique; each pad on a surface) and its resolution into `MissionPad` (pads/types.ts).
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { MISSION_PAD_IDS, type MissionPad } from '../pads/types.ts';
 import { isFiniteNumber, isRecord, type LocalProblem } from './checks.ts';
-import { list, quantity, worldPoint } from './fields.ts';
+import { described, list, quantity, worldPoint } from './fields.ts';
 import { buryingObstacle, ON_TOP_TOLERANCE_M, surfaceTopsUnder } from './obstacleChecks.ts';
 
 const DEG_TO_RAD = Math.PI / 180;
 
-const padSchema = z
-  .strictObject({
+const padSchema = described(
+  z.strictObject({
     id: quantity({
       unit: '',
       min: MISSION_PAD_IDS.min,
@@ -25,15 +25,18 @@ const padSchema = z
       'World ENU z (up) of the surface the pad lies on: 0 on the ground, or an obstacle top',
       'Centre of the pad, world ENU (x east, y north, z up), m; on the ground or on an obstacle top.',
     ),
-    yawDeg: quantity({
-      unit: '°',
-      min: -360,
-      max: 360,
-      default: 0,
-      description: "Direction of the pad's rocket (its frame's +x), counter-clockwise from east",
-    }).optional(),
-  })
-  .describe('One mission pad (Tello EDU): its id, centre and rocket direction.');
+    yawDeg: z.optional(
+      quantity({
+        unit: '°',
+        min: -360,
+        max: 360,
+        default: 0,
+        description: "Direction of the pad's rocket (its frame's +x), counter-clockwise from east",
+      }),
+    ),
+  }),
+  'One mission pad (Tello EDU): its id, centre and rocket direction.',
+);
 
 /** `initial.missionPads`: at most 8 pads (ids 1–8). */
 export const missionPadsSchema = list(

@@ -3,9 +3,9 @@
  * in the scene"): boxes and vertical cylinders standing on their base, world ENU (x east, y north,
  * z up), m. The schema of `initial.obstacles` and its resolution into `Obstacle` (world/types.ts).
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import type { Obstacle } from '../world/types.ts';
-import { describeValue, list, quantity, text, worldPoint } from './fields.ts';
+import { described, describeValue, list, quantity, text, worldPoint } from './fields.ts';
 
 /** Most obstacles a scene may hold. */
 export const MAX_OBSTACLES = 1000;
@@ -17,12 +17,14 @@ const COLOUR_PATTERN = /^#(?:[0-9a-fA-F]{3}|[0-9a-fA-F]{6})$/;
 
 const nameSchema = text(1, 64, 'Name shown in the view and in error messages, 1–64 characters.');
 
-const colourSchema = z
-  .string({ error: (i) => `expected a CSS hex colour string, got ${describeValue(i.input)}` })
-  .regex(COLOUR_PATTERN, {
-    error: (i) => `expected a CSS hex colour "#rgb" or "#rrggbb", got ${describeValue(i.input)}`,
-  })
-  .describe('Colour for the view, CSS hex "#rgb" or "#rrggbb"; default: the view chooses.');
+const colourSchema = described(
+  z.string({ error: (i) => `expected a CSS hex colour string, got ${describeValue(i.input)}` }).check(
+    z.regex(COLOUR_PATTERN, {
+      error: (i) => `expected a CSS hex colour "#rgb" or "#rrggbb", got ${describeValue(i.input)}`,
+    }),
+  ),
+  'Colour for the view, CSS hex "#rgb" or "#rrggbb"; default: the view chooses.',
+);
 
 const basePosition = worldPoint(
   'World ENU z (up) of the base above the ground plane',
@@ -32,53 +34,59 @@ const basePosition = worldPoint(
 const extent = (axis: string) =>
   quantity({ unit: 'm', min: 0, minExclusive: true, max: 100000, description: `Full extent along ${axis}` });
 
-const boxSchema = z
-  .strictObject({
-    kind: z.literal('box').describe('A box standing on its base.'),
-    name: nameSchema.optional(),
-    colour: colourSchema.optional(),
+const boxSchema = described(
+  z.strictObject({
+    kind: described(z.literal('box'), 'A box standing on its base.'),
+    name: z.optional(nameSchema),
+    colour: z.optional(colourSchema),
     position: basePosition,
-    size: z
-      .strictObject({
+    size: described(
+      z.strictObject({
         x: extent("the box's own x (east before yaw)"),
         y: extent("the box's own y (north before yaw)"),
         z: quantity({ unit: 'm', min: 0, minExclusive: true, max: 10000, description: 'Height' }),
-      })
-      .describe('Full extents of the box before yaw, m, each > 0.'),
-    yawDeg: quantity({
-      unit: '°',
-      min: -360,
-      max: 360,
-      default: 0,
-      description: 'Rotation about the vertical through the base centre, counter-clockwise from east',
-    }).optional(),
-  })
-  .describe('A box obstacle (paper §4.4): base centre, size, yaw.');
+      }),
+      'Full extents of the box before yaw, m, each > 0.',
+    ),
+    yawDeg: z.optional(
+      quantity({
+        unit: '°',
+        min: -360,
+        max: 360,
+        default: 0,
+        description: 'Rotation about the vertical through the base centre, counter-clockwise from east',
+      }),
+    ),
+  }),
+  'A box obstacle (paper §4.4): base centre, size, yaw.',
+);
 
-const cylinderSchema = z
-  .strictObject({
-    kind: z.literal('cylinder').describe('A vertical cylinder standing on its base.'),
-    name: nameSchema.optional(),
-    colour: colourSchema.optional(),
+const cylinderSchema = described(
+  z.strictObject({
+    kind: described(z.literal('cylinder'), 'A vertical cylinder standing on its base.'),
+    name: z.optional(nameSchema),
+    colour: z.optional(colourSchema),
     position: basePosition,
     radiusM: quantity({ unit: 'm', min: 0, minExclusive: true, max: 10000, description: 'Radius' }),
     heightM: quantity({ unit: 'm', min: 0, minExclusive: true, max: 10000, description: 'Height' }),
-  })
-  .describe('A vertical cylinder obstacle (paper §4.4): base centre, radius, height.');
+  }),
+  'A vertical cylinder obstacle (paper §4.4): base centre, radius, height.',
+);
 
 const kindOf = (input: unknown): unknown =>
   typeof input === 'object' && input !== null && !Array.isArray(input)
     ? (input as Record<string, unknown>)['kind']
     : undefined;
 
-const obstacleSchema = z
-  .discriminatedUnion('kind', [boxSchema, cylinderSchema], {
+const obstacleSchema = described(
+  z.discriminatedUnion('kind', [boxSchema, cylinderSchema], {
     error: (i) =>
       i.code === 'invalid_union'
         ? `expected kind "box" or "cylinder", got ${describeValue(kindOf(i.input))}`
         : `expected an obstacle object, got ${describeValue(i.input)}`,
-  })
-  .describe('One obstacle, by "kind": "box" or "cylinder". Solid: a drone may rest on its top only.');
+  }),
+  'One obstacle, by "kind": "box" or "cylinder". Solid: a drone may rest on its top only.',
+);
 
 /** `initial.obstacles`: at most 1000 boxes and cylinders (paper §4.4). */
 export const obstaclesSchema = list(

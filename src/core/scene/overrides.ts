@@ -5,11 +5,11 @@
  * `defaultSpeedCmPerS`) and converted to the airframe's m/s here — plus the checks that need the
  * merged airframe (it can lift itself at the scene's gravity; the speed range holds the default speed).
  */
-import { z } from 'zod';
+import { z } from 'zod/mini';
 import { cmPerSFromMps, mpsFromCmPerS, tidyTelloNumber } from '../commands/telloUnits.ts';
 import { AIRFRAMES, DEFAULT_AIRFRAME_NAME, type Airframe } from '../vehicle/airframe.ts';
 import { isRecord } from './checks.ts';
-import { numberTuple3, oneOf, quantity } from './fields.ts';
+import { described, numberTuple3, oneOf, quantity } from './fields.ts';
 
 const positive = (unit: string, max: number, description: string) =>
   quantity({ unit, min: 0, minExclusive: true, max, description });
@@ -74,11 +74,12 @@ const overrideFields = {
     'How moves fly: "step" (the paper: the setpoint jumps to the target) or "trajectory" (a Tello: the setpoint travels to it at the commanded speed).',
   ),
   takeoffHeightM: positive('m', 20, 'Height above the surface that `takeoff` climbs to'),
-  speedRangeCmPerS: z
-    .tuple([speedCmPerS, speedCmPerS], {
+  speedRangeCmPerS: described(
+    z.tuple([speedCmPerS, speedCmPerS], {
       error: () => 'expected [min, max] speeds in cm/s, each in [10, 1000]',
-    })
-    .describe('Allowed range of the `speed` command, [min, max] in cm/s, 10 ≤ min < max ≤ 1000.'),
+    }),
+    'Allowed range of the `speed` command, [min, max] in cm/s, 10 ≤ min < max ≤ 1000.',
+  ),
   defaultSpeedCmPerS: quantity({
     unit: 'cm/s',
     min: 10,
@@ -89,15 +90,13 @@ const overrideFields = {
   batteryWh: quantity({ unit: 'Wh', min: 0, max: 10000, description: 'Battery energy' }),
   driveEfficiency: positive('', 1, 'Drive efficiency, electrical → shaft power'),
   avionicsPowerW: quantity({ unit: 'W', min: 0, max: 1000, description: 'Power drawn by avionics' }),
-} satisfies Record<OverrideKey, z.ZodType>;
+} satisfies Record<OverrideKey, z.ZodMiniType>;
 
 /** The `overrides` object of a scene drone (strict: unknown keys are errors). */
-export const airframeOverridesSchema = z
-  .strictObject(overrideFields)
-  .partial()
-  .describe(
-    "Per-drone changes to the named airframe: any Airframe field except name, same names and units (the speed command's speeds in cm/s).",
-  );
+export const airframeOverridesSchema = described(
+  z.partial(z.strictObject(overrideFields)),
+  "Per-drone changes to the named airframe: any Airframe field except name, same names and units (the speed command's speeds in cm/s).",
+);
 
 /** A drone's `overrides` as validated (speeds of the `speed` command in cm/s, the rest as Airframe). */
 export type AirframeOverrides = z.output<typeof airframeOverridesSchema>;
@@ -107,8 +106,11 @@ const airframeNames = Object.keys(AIRFRAMES);
 /** Names a scene may give in `airframe` (the keys of AIRFRAMES). */
 export const airframeNameSchema = oneOf(
   [DEFAULT_AIRFRAME_NAME, ...airframeNames.filter((n) => n !== DEFAULT_AIRFRAME_NAME)],
-  `Airframe preset (a key of AIRFRAMES); default "${DEFAULT_AIRFRAME_NAME}" (paper Table 2).`,
-).meta({ default: DEFAULT_AIRFRAME_NAME });
+  {
+    description: `Airframe preset (a key of AIRFRAMES); default "${DEFAULT_AIRFRAME_NAME}" (paper Table 2).`,
+    default: DEFAULT_AIRFRAME_NAME,
+  },
+);
 
 /** Base airframe merged with the given overrides (fields set to `undefined` are ignored); name kept. */
 export function mergeAirframe(base: Airframe, overrides: AirframeOverrides | undefined): Airframe {
