@@ -94,6 +94,18 @@ describe('the page', () => {
       10_000,
     );
     expect(await legend.innerText()).toMatch(/\d+\.\d{2} m/);
+    // uPlot's stylesheet came with the charts' chunk, once, before the page's (whose rules win), and applies.
+    const chartStyles = await page.evaluate(() => {
+      const uplot = document.querySelectorAll('style#quadsim-uplot-styles');
+      const own = document.getElementById('quadsim-styles');
+      const over = document.querySelector('.qs-plots .u-over');
+      return {
+        count: uplot.length,
+        before: own !== null && uplot[0] !== undefined && (uplot[0].compareDocumentPosition(own) & 4) !== 0,
+        overPosition: over === null ? '' : getComputedStyle(over).position,
+      };
+    });
+    expect(chartStyles).toEqual({ count: 1, before: true, overPosition: 'absolute' });
     // All four fit beside the view on this 1400×900 page, none cut off; rotor speeds in rpm, as the HUD.
     const view = await viewCanvas(page).boundingBox();
     const side = await page.locator('.qs-side').boundingBox();

@@ -3,7 +3,22 @@
  * not needed to draw the view, so the page's first load does not carry it.
  */
 import uPlot from 'uplot';
+import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 import { P } from './plotWindow.ts';
+import { STYLE_ID } from './styles.ts';
+
+const UPLOT_STYLE_ID = 'quadsim-uplot-styles';
+
+/** Adds uPlot's stylesheet to `doc` once, before the UI's own (styles.ts), whose rules override it. */
+function installChartStyles(doc: Document): void {
+  if (doc.getElementById(UPLOT_STYLE_ID) !== null) return;
+  const style = doc.createElement('style');
+  style.id = UPLOT_STYLE_ID;
+  style.textContent = uplotCss;
+  const page = doc.getElementById(STYLE_ID);
+  if (page !== null && page.parentNode !== null) page.parentNode.insertBefore(style, page);
+  else doc.head.prepend(style);
+}
 
 const COLORS = ['#1f6fd1', '#d1491f', '#2a9d55', '#8e44ad'] as const;
 
@@ -35,6 +50,8 @@ export function createCharts(
   hosts: readonly HTMLElement[],
   heightPx: number,
 ): Charts {
+  const doc = hosts[0]?.ownerDocument;
+  if (doc !== undefined) installChartStyles(doc);
   const charts = specs.map((spec, k) => {
     const host = hosts[k];
     if (host === undefined) throw new Error('createCharts: one host per chart');
