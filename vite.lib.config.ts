@@ -14,7 +14,7 @@ const root = dirname(fileURLToPath(import.meta.url));
 
 /**
  * Resolves the worker starters (a worker file beside the script) to the inline ones (a Blob URL): the
- * page's (the simulation worker) and the simulation worker's (its shard workers, src/worker/shardPool.ts).
+ * page's (the simulation worker) and the simulation worker's (its shard workers, src/worker/pageThreads.ts).
  */
 function inlineWorker(): Plugin {
   return {
@@ -24,7 +24,7 @@ function inlineWorker(): Plugin {
       if (source === './workerSpawn.ts' && importer?.endsWith('/src/app/simulator.ts')) {
         return resolve(root, 'src/app/workerSpawn.inline.ts');
       }
-      if (source === './shardSpawn.ts' && importer?.endsWith('/src/worker/simWorker.ts')) {
+      if (source === './shardSpawn.ts' && importer?.endsWith('/src/worker/pageThreads.ts')) {
         return resolve(root, 'src/worker/shardSpawn.inline.ts');
       }
       return undefined;
@@ -42,8 +42,10 @@ export default defineConfig({
     format: 'es',
     plugins: () => [inlineWorker(), zodWithoutJsonSchema()],
     // The core is pure (nothing done at import): the shard worker keeps only the model and integrator.
+    // One file too: a Blob URL worker has no address beside it to load its lazy chunks from.
     rolldownOptions: {
       treeshake: { moduleSideEffects: (id) => (id.includes('/src/core/') ? false : undefined) },
+      output: { codeSplitting: false },
     },
   },
   build: {
@@ -54,7 +56,7 @@ export default defineConfig({
     rolldownOptions: {
       external: [/^three($|\/)/, /^uplot$/, /^gl-matrix($|\/)/],
       // One file: the example scenes the picker offers are small.
-      output: { inlineDynamicImports: true },
+      output: { codeSplitting: false },
     },
   },
 });

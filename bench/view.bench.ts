@@ -87,6 +87,20 @@ function printBundle(): void {
   console.log(
     `first load (index.html's scripts, their static imports and the worker): ${kb(sum(page0))} = ${(sum(page0) / 1000).toFixed(1)} kB gzip (${String(page0.size)} files)`,
   );
+  // A cross-origin-isolated page's simulation worker also imports the threads' chunk at its start
+  // (src/worker/simWorker.ts), which starts the shard workers; its first scene does not wait for them.
+  const threads = new Set<string>();
+  for (const file of page0) {
+    for (const m of readFileSync(file, 'utf8').matchAll(
+      /import\(\s*["'`](\.{1,2}\/pageThreads-[^"'`]+\.js)["'`]\s*\)/g,
+    )) {
+      if (m[1] !== undefined) closure(join(file, '..', m[1]), threads);
+    }
+  }
+  const threadsOnly = [...threads].filter((f) => !page0.has(f));
+  console.log(
+    `a cross-origin-isolated page also fetches the threads' chunk and the shard worker, not waited for by the first frame: ${kb(sum(threadsOnly))} = ${(sum(threadsOnly) / 1000).toFixed(1)} kB gzip (${String(threadsOnly.length)} files; ${((sum(page0) + sum(threadsOnly)) / 1000).toFixed(1)} kB with the first load)`,
+  );
   console.log(
     'targets: 100 drones with rain at 60 fps on a laptop GPU; first frame ≤ 2 s; first load ≤ 250 kB gzip; render() with the PiP open ≤ 2× closed',
   );

@@ -9,10 +9,11 @@
  * A worker has to be running, and reached by its parent's messages, before the simulation worker may
  * block waiting for it: Chromium starts a nested worker, and connects its parent's messages to it,
  * through the parent's event loop (a simulation built in the same task as the last worker's `ready`
- * waited 60 s for workers that never got its `attach`). Hence the pool: started once, while the
- * simulation worker holds the page's first messages, and ready when every worker has answered a
- * `ping` sent after its `ready`; each simulation then hands its buffers to the waiting workers in an
- * `attach` message and blocks only until they say ready in the control block.
+ * waited 60 s for workers that never got its `attach`). Hence the pool: started once, when the
+ * simulation worker starts (pageThreads.ts), and ready when every worker has answered a `ping` sent
+ * after its `ready` — a scene big enough to be sharded that arrives before then waits for it, the
+ * others run meanwhile (simWorker.ts); each simulation then hands its buffers to the waiting workers
+ * in an `attach` message and blocks only until they say ready in the control block.
  */
 import type { SimulationStepping } from '../host/headlessApi.ts';
 import { reportFailure } from '../host/shards/protocol.ts';
@@ -23,63 +24,12 @@ import {
   type StartShardWorkers,
 } from '../host/shards/shards.ts';
 import type { FromShard, ToShard } from './shardWorker.ts';
-import { MAX_PAGE_THREADS } from './workerName.ts';
-
-/**
- * Fewest drones a scene needs to be sharded when the page leaves the threads to the worker: below, the
- * per-step hand-over costs about what the split integration saves (docs/benchmarks.md, "Threads").
- */
-export const MIN_SHARDED_DRONES = 200;
-
-/** Most threads chosen without a page option (cores beyond give a step little: docs/benchmarks.md). */
-export const MAX_AUTO_THREADS = 8;
 
 /** Longest wait for the shard workers to load, ms; then the page runs on one worker. */
 export const SHARD_START_TIMEOUT_MS = 15_000;
 
 /** Longest wait for loaded shard workers to take a simulation, ms (they answer in milliseconds). */
 const ATTACH_TIMEOUT_MS = 5000;
-
-/** What the simulation worker needs to know of its page. */
-export interface ThreadsContext {
-  /** `crossOriginIsolated` of the worker's global scope. */
-  readonly isolated: boolean;
-  /** `navigator.hardwareConcurrency` (undefined when the browser does not say). */
-  readonly cores: number | undefined;
-  /** The page's `threads` option (undefined: chosen here). */
-  readonly asked: number | undefined;
-}
-
-/**
- * How many threads to run on, and from how many drones (and, when fewer than the page asked, why:
- * `capped`, for the console); or why one worker. The page's `threads` is capped by the cores the
- * browser reports: a thread beyond them only spins for a core another has.
- */
-export function threadsPlan(
-  context: ThreadsContext,
-):
-  | { readonly threads: number; readonly minDrones: number; readonly capped?: string }
-  | { readonly why: string } {
-  if (!context.isolated || typeof SharedArrayBuffer === 'undefined')
-    return { why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)' };
-  const asked = context.asked;
-  if (asked !== undefined) {
-    if (asked === 1) return { why: 'the page asked for one thread' };
-    const reported = context.cores;
-    const cores =
-      reported !== undefined && Number.isFinite(reported) && reported >= 1 ? Math.floor(reported) : undefined;
-    const threads = Math.min(asked, MAX_PAGE_THREADS, cores ?? MAX_PAGE_THREADS);
-    const capped = `the page asked for ${String(asked)} threads, the browser reports ${String(cores)} core${cores === 1 ? '' : 's'}`;
-    if (threads < 2) return { why: capped };
-    return threads < asked
-      ? { threads, minDrones: threads, capped: `${capped}: ${String(threads)} threads` }
-      : { threads, minDrones: threads };
-  }
-  const cores = context.cores ?? 1;
-  const threads = Math.min(MAX_AUTO_THREADS, MAX_PAGE_THREADS, Math.floor(cores));
-  if (!(threads >= 2)) return { why: `the browser reports ${String(context.cores ?? 'no')} cores` };
-  return { threads, minDrones: MIN_SHARDED_DRONES };
-}
 
 /** The shard workers, started and loaded, waiting for a simulation to attach to. */
 export class ShardPool {

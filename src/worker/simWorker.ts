@@ -4,8 +4,9 @@
  * not clamp to 4 ms as they do nested timeouts. Uncaught errors reach the page's `error` handler.
  * A `controllers` message (user controller modules) is handled here, where modules can be imported;
  * the messages after it wait until the modules have loaded. In a cross-origin-isolated page the worker
- * first starts its shard workers (shardPool.ts: the simulation on several threads), the page's
- * messages waiting meanwhile; it says once in the console how many threads it runs on, and why one.
+ * also starts its shard workers (pageThreads.ts, a chunk only such a page loads: the simulation on
+ * several threads); scenes run on this worker meanwhile, except one big enough to be sharded, which
+ * waits for them. It says once in the console how many threads it runs on, and why one.
  */
 import {
   BUILT_IN_CONTROLLERS,
@@ -16,8 +17,9 @@ import {
 import type { SimulationStepping } from '../host/headlessApi.ts';
 import { SimulationLoop, type LoopHost } from '../host/loop.ts';
 import type { FromSimulation, ToSimulation } from '../host/protocol.ts';
-import { pooledStepping, SHARD_START_TIMEOUT_MS, ShardPool, threadsPlan } from './shardPool.ts';
-import { createShardWorker } from './shardSpawn.ts';
+import { simulationOnThisThread } from '../host/shards/shards.ts';
+import { HeldMessages } from './heldMessages.ts';
+import { threadsPlan } from './threadsPlan.ts';
 import { threadsOfWorkerName } from './workerName.ts';
 
 /**
@@ -53,73 +55,72 @@ const host: LoopHost = {
   post: (message, transfer) => scope.postMessage(message, transfer ?? []),
 };
 
-/** The loop, once the threads are settled (undefined before). */
-let loop: SimulationLoop | undefined;
-
-/** Messages that arrived while the threads were starting or controller modules loading, in order. */
-let waiting: ToSimulation[] | undefined = [];
-
-scope.onmessage = (event) => {
-  if (waiting !== undefined) waiting.push(event.data);
-  else handle(event.data);
-};
-
-/** Handles one page message on the loop (which exists: `waiting` is undefined). */
-function handle(message: ToSimulation): void {
-  if (loop === undefined) return;
-  const running = loop;
-  if (message.type !== 'controllers') return running.handle(message);
-  waiting = [];
-  void loadControllerModules(message.urls).then(({ kinds, problems, registry }) => {
-    if (registry !== undefined) running.setControllers(registry);
-    host.post({ type: 'controllers', kinds, problems });
-    release();
-  });
-}
-
-/** Handles the messages that waited, until one makes the rest wait again. */
-function release(): void {
-  const queued = waiting ?? [];
-  waiting = undefined;
-  while (queued.length > 0 && waiting === undefined) {
-    const next = queued.shift();
-    if (next !== undefined) handle(next);
-  }
-  if (waiting !== undefined) (waiting as ToSimulation[]).unshift(...queued);
-}
-
-/** The stepping on shard workers when the page allows them, else undefined (one worker); said once. */
-async function startThreads(): Promise<SimulationStepping | undefined> {
-  const asked = threadsOfWorkerName(scope.name);
-  if (typeof asked === 'object') console.warn(`quadsim: ${asked.problem}; threads chosen by the worker`);
-  const plan = threadsPlan({
-    isolated: scope.crossOriginIsolated === true,
-    cores: scope.navigator.hardwareConcurrency,
-    asked: typeof asked === 'number' ? asked : undefined,
-  });
-  if ('why' in plan) {
-    console.info(`quadsim: one simulation worker (${plan.why})`);
-    return undefined;
-  }
-  if (plan.capped !== undefined) console.info(`quadsim: ${plan.capped}`);
-  try {
-    const pool = await ShardPool.start(plan.threads - 1, createShardWorker, SHARD_START_TIMEOUT_MS);
-    console.info(
-      `quadsim: simulation on up to ${String(plan.threads)} threads (${String(plan.threads - 1)} shard workers) for scenes of ${String(plan.minDrones)} drones or more`,
-    );
-    return pooledStepping(pool, plan, (line) => console.info(line));
-  } catch (error) {
-    console.info(
-      `quadsim: one simulation worker (${error instanceof Error ? error.message : String(error)})`,
-    );
-    return undefined;
-  }
-}
-
-void startThreads().then((stepping) => {
-  loop = new SimulationLoop(host, stepping === undefined ? {} : { stepping });
-  release();
+const asked = threadsOfWorkerName(scope.name);
+if (typeof asked === 'object') console.warn(`quadsim: ${asked.problem}; threads chosen by the worker`);
+const plan = threadsPlan({
+  isolated: scope.crossOriginIsolated === true,
+  cores: scope.navigator.hardwareConcurrency,
+  asked: typeof asked === 'number' ? asked : undefined,
 });
+
+/** The stepping on the shard workers once they have started (undefined: this worker). */
+let sharded: SimulationStepping | undefined;
+/** Fewest drones a scene needs to wait for the shard workers while they start (Infinity: none wait). */
+let waitFromDrones = Infinity;
+
+const loop = new SimulationLoop(host, {
+  stepping: { build: (scene, options) => (sharded?.build ?? simulationOnThisThread)(scene, options) },
+});
+
+const messages = new HeldMessages<ToSimulation>(handle, (message) =>
+  waitFromDrones !== Infinity && message.type === 'load' && droneCountOf(message.sceneText) >= waitFromDrones
+    ? 'threads'
+    : undefined,
+);
+scope.onmessage = (event) => messages.push(event.data);
+
+if ('why' in plan) console.info(`quadsim: one simulation worker (${plan.why})`);
+else {
+  if (plan.capped !== undefined) console.info(`quadsim: ${plan.capped}`);
+  waitFromDrones = plan.minDrones;
+  const log = (line: string): void => console.info(line);
+  void import('./pageThreads.ts')
+    .then(({ startPageThreads }) => startPageThreads(plan, log))
+    .catch((error: unknown) => {
+      log(`quadsim: one simulation worker (the threads' code did not load: ${String(error)})`);
+      return undefined;
+    })
+    .then((stepping) => {
+      sharded = stepping;
+      waitFromDrones = Infinity;
+      messages.unhold('threads');
+    });
+}
+
+/** Handles one page message on the loop. */
+function handle(message: ToSimulation): void {
+  if (message.type !== 'controllers') return loop.handle(message);
+  messages.hold('controllers');
+  void loadControllerModules(message.urls).then(({ kinds, problems, registry }) => {
+    if (registry !== undefined) loop.setControllers(registry);
+    host.post({ type: 'controllers', kinds, problems });
+    messages.unhold('controllers');
+  });
+}
+
+/** The number of drones a scene's text lists (0 when it is not a scene: the loop then says why). */
+function droneCountOf(sceneText: string): number {
+  try {
+    const scene: unknown = JSON.parse(sceneText);
+    const initial: unknown =
+      typeof scene === 'object' && scene !== null ? Reflect.get(scene, 'initial') : undefined;
+    const drones: unknown =
+      typeof initial === 'object' && initial !== null ? Reflect.get(initial, 'drones') : undefined;
+    return Array.isArray(drones) ? drones.length : 0;
+  } catch {
+    return 0;
+  }
+}
 
 /**
  * Imports each controller module (same origin as the page only) and collects its kinds: the module's

@@ -91,6 +91,35 @@ async function fly(isolated: boolean): Promise<Flown> {
 }
 
 describe('the page on several threads', () => {
+  it('a scene to shard given at load (?scene=) runs sharded: it waits for the shard workers to start', async () => {
+    if (browser === undefined) throw new Error('no browser');
+    const page: Page = await browser.newPage();
+    const log: string[] = [];
+    page.on('console', (m: ConsoleMessage) => {
+      if (m.text().startsWith('quadsim:')) log.push(m.text());
+    });
+    // The scene's file comes at once, while the shard workers are still loading: the simulation worker
+    // runs the default scene meanwhile and holds this one (src/worker/heldMessages.ts) until they have.
+    await page.route('**/grid-at-start.json', (route) =>
+      route.fulfill({ contentType: 'application/json', body: JSON.stringify(gridScene()) }),
+    );
+    await page.goto(new URL('index.html?threads=2&scene=grid-at-start.json', base).href);
+    await waitForSimulator(page);
+    const drones = await pollUntil(
+      () => page.evaluate(() => (window as QuadsimWindow).quadsim?.getState().drones.length ?? 0),
+      (n) => n === 12,
+      30_000,
+    );
+    await page.close();
+    expect(drones).toBe(12);
+    const started = log.indexOf(
+      'quadsim: simulation on up to 2 threads (1 shard workers) for scenes of 2 drones or more',
+    );
+    const sharded = log.findIndex((l) => /\(12 drones\) on 2 threads$/.test(l));
+    expect(started).toBeGreaterThanOrEqual(0);
+    expect(sharded).toBeGreaterThan(started);
+  });
+
   it('runs on 2 threads when isolated, on one worker when not, to the same bits', async () => {
     const threaded = await fly(true);
     const single = await fly(false);

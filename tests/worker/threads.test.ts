@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { fleetStorageBytes } from '../../src/core/index.ts';
 import { CONTROL_BYTES } from '../../src/host/shards/protocol.ts';
 import { shardDataProblem } from '../../src/host/shards/shardLoop.ts';
-import { MAX_AUTO_THREADS, MIN_SHARDED_DRONES, threadsPlan } from '../../src/worker/shardPool.ts';
+import { MAX_AUTO_THREADS, MIN_SHARDED_DRONES, threadsPlan } from '../../src/worker/threadsPlan.ts';
 import { pageThreads, simulationWorkerName, threadsOfWorkerName } from '../../src/worker/workerName.ts';
 import { buildScene, sceneFile } from '../support/scenes.ts';
 
