@@ -53,6 +53,11 @@ export default tseslint.config(
             },
             { group: ['three', 'three/*'], message: 'core never imports the renderer' },
             {
+              regex: '^zod(/v4)?$',
+              message:
+                "the core's schemas use zod/mini: classic zod weighs ~10 kB gzip more in the page's simulation worker (docs/page.md)",
+            },
+            {
               group: ['**/node/**', '**/view/**', '**/worker/**', '**/app/**', '**/host/**', '**/lib/**'],
               message: 'core imports nothing from the hosts',
             },

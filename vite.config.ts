@@ -13,7 +13,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { crossOriginIsolation, zodWithoutJsonSchema } from './vite.plugins.ts';
+import { crossOriginIsolation } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
@@ -45,10 +45,9 @@ export default defineConfig({
   base: './',
   // Nothing is copied verbatim; the scenes come from the plugin above.
   publicDir: false,
-  plugins: [scenes(), zodWithoutJsonSchema(), crossOriginIsolation()],
+  plugins: [scenes(), crossOriginIsolation()],
   worker: {
     format: 'es',
-    plugins: () => [zodWithoutJsonSchema()],
     // As for the page (below): the shard worker needs only the vehicle model and the integrator.
     rolldownOptions: { treeshake: { moduleSideEffects: CORE_IS_PURE } },
   },

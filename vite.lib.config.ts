@@ -8,7 +8,6 @@
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { zodWithoutJsonSchema } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
@@ -36,11 +35,11 @@ export default defineConfig({
   root,
   base: './',
   publicDir: false,
-  plugins: [inlineWorker(), zodWithoutJsonSchema()],
+  plugins: [inlineWorker()],
   // The simulation worker is bundled with these plugins: its shard workers are inlined in it.
   worker: {
     format: 'es',
-    plugins: () => [inlineWorker(), zodWithoutJsonSchema()],
+    plugins: () => [inlineWorker()],
     // The core is pure (nothing done at import): the shard worker keeps only the model and integrator.
     // One file too: a Blob URL worker has no address beside it to load its lazy chunks from.
     rolldownOptions: {
