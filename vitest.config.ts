@@ -12,7 +12,6 @@ const PURE = [
   'tests/app/**/*.test.ts',
   'tests/view/**/*.test.ts',
   'tests/host/**/*.test.ts',
-  'tests/build/**/*.test.ts',
   'tests/docs/**/*.test.ts',
   'examples/*/*.test.ts',
 ];
