@@ -6,52 +6,6 @@
 import { clamp, DEG_PER_RAD } from '../math/angles.ts';
 import { CASCADE_LIMITS } from './gains.ts';
 
-/** Desired body rates, deg/s (roll about x, pitch about y, yaw about z; REP-103 signs). */
-export interface DesiredRatesDegPerS {
-  rollDegPerS: number;
-  pitchDegPerS: number;
-  yawDegPerS: number;
-}
-
-export interface AttitudeGains {
-  /** Roll/pitch angle → rate, (deg/s)/deg. */
-  readonly tiltPerS: number;
-  /** Yaw angle → rate, (deg/s)/deg. */
-  readonly yawPerS: number;
-}
-
-/**
- * Desired rates from the desired tilt (degrees), the measured roll and pitch (rad), and the yaw
- * target and measured heading (both unwrapped, rad) or a commanded yaw rate (rad/s; 0 holds the target).
- */
-export function desiredRates(
-  gains: AttitudeGains,
-  rollDesiredDeg: number,
-  pitchDesiredDeg: number,
-  rollRad: number,
-  pitchRad: number,
-  yawTargetRad: number,
-  headingUnwrappedRad: number,
-  commandedYawRateRadPerS: number | undefined,
-  out: DesiredRatesDegPerS,
-): DesiredRatesDegPerS {
-  const r = scratch;
-  r[DR_KP_TILT] = gains.tiltPerS;
-  r[DR_KP_YAW] = gains.yawPerS;
-  r[DR_ROLL_DESIRED] = rollDesiredDeg;
-  r[DR_PITCH_DESIRED] = pitchDesiredDeg;
-  r[DR_ROLL] = rollRad;
-  r[DR_PITCH] = pitchRad;
-  r[DR_YAW_TARGET] = yawTargetRad;
-  r[DR_HEADING] = headingUnwrappedRad;
-  r[DR_YAW_RATE] = commandedYawRateRadPerS ?? 0;
-  desiredRatesFrom(r, 0, r, DR_ARGS);
-  out.rollDegPerS = r[DR_ARGS + RATE_ROLL] ?? 0;
-  out.pitchDegPerS = r[DR_ARGS + RATE_PITCH] ?? 0;
-  out.yawDegPerS = r[DR_ARGS + RATE_YAW] ?? 0;
-  return out;
-}
-
 /**
  * Where `desiredRatesFrom` reads its numbers in `args`: the gains ((deg/s)/deg), the desired roll
  * and pitch (deg), the measured roll and pitch (rad), the yaw target and the measured heading (both
@@ -71,9 +25,12 @@ export const DR_ARGS = 9;
 export const RATE_ROLL = 0;
 export const RATE_PITCH = 1;
 export const RATE_YAW = 2;
-const scratch = new Float64Array(DR_ARGS + 3);
 
-/** `desiredRates` with its numbers at `args[a + DR_…]`, writing `out[o + RATE_…]` (deg/s). */
+/**
+ * The desired body rates (deg/s, at `out[o + RATE_…]`) from the desired tilt (deg), the measured roll and
+ * pitch (rad), and the yaw target and measured heading (both unwrapped, rad) or a commanded yaw rate
+ * (rad/s; 0 holds the target), all at `args[a + DR_…]`.
+ */
 export function desiredRatesFrom(args: Float64Array, a: number, out: Float64Array, o: number): void {
   const tiltPerS = args[a + DR_KP_TILT] ?? 0;
   out[o + RATE_ROLL] = tiltPerS * ((args[a + DR_ROLL_DESIRED] ?? 0) - (args[a + DR_ROLL] ?? 0) * DEG_PER_RAD);

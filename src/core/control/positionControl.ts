@@ -7,35 +7,7 @@
  */
 import { clamp } from '../math/angles.ts';
 import { hypot2 } from '../math/hypot.ts';
-import type { Airframe } from '../vehicle/airframe.ts';
 import type { ControllerSetpoint } from './controller.ts';
-
-/** Proportional gains of the position loop, 1/s. */
-export interface PositionGains {
-  readonly horizontalPerS: number;
-  readonly verticalPerS: number;
-}
-
-/**
- * Writes the desired velocity (world ENU, m/s) into `out` for the drone at `positionWorldM` whose
- * unwrapped heading is `headingRad` (sticks are turned with it).
- */
-export function desiredVelocity(
-  gains: PositionGains,
-  sp: ControllerSetpoint,
-  positionWorldM: ArrayLike<number>,
-  headingRad: number,
-  airframe: Airframe,
-  out: Float64Array,
-): void {
-  const args = scratch;
-  args[DV_KP_HORIZONTAL] = gains.horizontalPerS;
-  args[DV_KP_VERTICAL] = gains.verticalPerS;
-  args[DV_MAX_HORIZONTAL] = airframe.maxHorizontalSpeedMps;
-  args[DV_MAX_VERTICAL] = airframe.maxVerticalSpeedMps;
-  args[DV_HEADING] = headingRad;
-  desiredVelocityFrom(args, 0, sp, positionWorldM, out, 0);
-}
 
 /**
  * Where `desiredVelocityFrom` reads its numbers in `args`: the gains (1/s), the airframe's speed
@@ -47,9 +19,11 @@ export const DV_MAX_HORIZONTAL = 2;
 export const DV_MAX_VERTICAL = 3;
 export const DV_HEADING = 4;
 export const DV_ARGS = 5;
-const scratch = new Float64Array(DV_ARGS);
 
-/** `desiredVelocity` with its numbers at `args[a + DV_…]`, writing `out[o … o + 2]`. */
+/**
+ * Writes the desired velocity (world ENU, m/s) into `out[o … o + 2]` for the drone at `positionWorldM`,
+ * with the gains, speed limits and unwrapped heading (sticks are turned with it) at `args[a + DV_…]`.
+ */
 export function desiredVelocityFrom(
   args: Float64Array,
   a: number,

@@ -7,21 +7,6 @@
 import { clamp, DEG_PER_RAD } from '../math/angles.ts';
 import { CASCADE_LIMITS } from './gains.ts';
 import { initPid, PID_ERROR, PID_OUTPUT, PID_SIZE, pidStep, resetPid, type PidGains } from './pid.ts';
-import type { DesiredRatesDegPerS } from './attitudeControl.ts';
-
-/** Rotor-speed offsets per axis, rad/s (roll right side down +, pitch nose down +, yaw counter-clockwise +). */
-export interface RotorOffsetsRadPerS {
-  rollRadPerS: number;
-  pitchRadPerS: number;
-  yawRadPerS: number;
-}
-
-/** Multipliers that map Table 4's rate gains onto an airframe (see cascade.ts). */
-export interface AxisScales {
-  readonly roll: number;
-  readonly pitch: number;
-  readonly yaw: number;
-}
 
 /** Slots of the rate loop in a block (`rateLoop`): three PIDs (roll, pitch, yaw). */
 export const RATE_LOOP_SIZE = 3 * PID_SIZE;
@@ -58,7 +43,8 @@ export function resetRateLoop(s: Float64Array, o: number): void {
 
 /**
  * Where `rateLoop` reads its numbers in `args`: the bound of each offset (rad/s), the desired roll,
- * pitch and yaw rates (deg/s) and the three axis scales (`AxisScales`).
+ * pitch and yaw rates (deg/s) and the three axis scales that map Table 4's rate gains onto the airframe
+ * (cascade.ts).
  */
 export const RL_LIMIT = 0;
 export const RL_ROLL = 1;
@@ -99,40 +85,4 @@ export function rateLoop(
   out[r + OFFSET_ROLL] = clamp(roll, -l, l);
   out[r + OFFSET_PITCH] = clamp(pitch, -l, l);
   out[r + OFFSET_YAW] = clamp(yaw, -l, l);
-}
-
-/** The rate loop with a block of its own (`rateLoop`). */
-export class RateControl {
-  private readonly s = new Float64Array(RATE_LOOP_SIZE);
-  private readonly args = new Float64Array(RL_ARGS + 3);
-
-  constructor(tilt: PidGains, yaw: PidGains, maxRotorSpeedRadPerS: number) {
-    this.args[RL_LIMIT] = rateLimitRadPerS(maxRotorSpeedRadPerS);
-    initRateLoop(this.s, 0, tilt, yaw, maxRotorSpeedRadPerS);
-  }
-
-  reset(): void {
-    resetRateLoop(this.s, 0);
-  }
-
-  /** One control period from the desired rates (deg/s) and the measured body rates (rad/s). */
-  update(
-    desired: DesiredRatesDegPerS,
-    bodyRatesRadPerS: ArrayLike<number>,
-    scales: AxisScales,
-    out: RotorOffsetsRadPerS,
-  ): RotorOffsetsRadPerS {
-    const r = this.args;
-    r[RL_ROLL] = desired.rollDegPerS;
-    r[RL_PITCH] = desired.pitchDegPerS;
-    r[RL_YAW] = desired.yawDegPerS;
-    r[RL_ROLL_SCALE] = scales.roll;
-    r[RL_PITCH_SCALE] = scales.pitch;
-    r[RL_YAW_SCALE] = scales.yaw;
-    rateLoop(this.s, 0, r, 0, bodyRatesRadPerS, r, RL_ARGS);
-    out.rollRadPerS = r[RL_ARGS + OFFSET_ROLL] ?? 0;
-    out.pitchRadPerS = r[RL_ARGS + OFFSET_PITCH] ?? 0;
-    out.yawRadPerS = r[RL_ARGS + OFFSET_YAW] ?? 0;
-    return out;
-  }
 }

@@ -20,15 +20,6 @@ import {
   type PidGains,
 } from './pid.ts';
 
-/** What the velocity loop asks of the attitude loop and the mixer. */
-export interface TiltAndLift {
-  /** Desired pitch (nose down +) and roll (right side down +), REP-103, degrees. */
-  pitchDeg: number;
-  rollDeg: number;
-  /** Collective rotor speed, rad/s. */
-  liftRadPerS: number;
-}
-
 /** Slots of the velocity loop in a block (velocityLoop): three PIDs (east, north, up). */
 export const VELOCITY_LOOP_SIZE = 3 * PID_SIZE;
 /**
@@ -117,54 +108,4 @@ export function velocityLoop(
   pidStep(s, up);
   const climb = s[up + PID_OUTPUT] ?? 0;
   out[t + TILT_LIFT] = clamp(hoverRadPerS + climb * liftScale, minLift, maxLift);
-}
-
-/** The velocity loop with a block of its own (`velocityLoop`). */
-export class VelocityControl {
-  private readonly s = new Float64Array(VELOCITY_LOOP_SIZE);
-  private readonly args = new Float64Array(VL_ARGS + 6);
-
-  constructor(horizontal: PidGains, vertical: PidGains, horizontalIntegralBandMps = Infinity) {
-    initVelocityLoop(this.s, 0, horizontal, vertical, horizontalIntegralBandMps);
-  }
-
-  reset(): void {
-    resetVelocityLoop(this.s, 0);
-  }
-
-  /**
-   * One control period. Velocities world ENU, m/s; `accelerationFeedForward` world ENU, m/s² (zero in
-   * sticks mode); `yawRad` the measured heading; `hoverRadPerS` the hover rotor speed in this air;
-   * `liftScale` maps Table 4's lift gains onto this airframe (cascade.ts `loopScales`).
-   */
-  update(
-    desiredWorldMps: ArrayLike<number>,
-    velocityWorldMps: ArrayLike<number>,
-    accelerationFeedForwardX: number,
-    accelerationFeedForwardY: number,
-    yawRad: number,
-    gravityMps2: number,
-    hoverRadPerS: number,
-    maxRotorSpeedRadPerS: number,
-    liftScale: number,
-    out: TiltAndLift,
-  ): TiltAndLift {
-    const r = this.args;
-    r[VL_FEED_FORWARD_X] = accelerationFeedForwardX;
-    r[VL_FEED_FORWARD_Y] = accelerationFeedForwardY;
-    r[VL_YAW] = yawRad;
-    r[VL_GRAVITY] = gravityMps2;
-    r[VL_HOVER] = hoverRadPerS;
-    r[VL_MAX_ROTOR_SPEED] = maxRotorSpeedRadPerS;
-    r[VL_LIFT_SCALE] = liftScale;
-    const d = VL_ARGS + 3;
-    r[d] = desiredWorldMps[0] ?? 0;
-    r[d + 1] = desiredWorldMps[1] ?? 0;
-    r[d + 2] = desiredWorldMps[2] ?? 0;
-    velocityLoop(this.s, 0, r, d, velocityWorldMps, r, 0, r, VL_ARGS);
-    out.pitchDeg = r[VL_ARGS + TILT_PITCH] ?? 0;
-    out.rollDeg = r[VL_ARGS + TILT_ROLL] ?? 0;
-    out.liftRadPerS = r[VL_ARGS + TILT_LIFT] ?? 0;
-    return out;
-  }
 }

@@ -3,12 +3,9 @@
  * rateControl), each against the paper's equation it implements, in our frames (world ENU, REP-103).
  */
 import { describe, expect, it } from 'vitest';
-import { desiredRates } from '../../../src/core/control/attitudeControl.ts';
+import { desiredRates, desiredVelocity, RateControl, VelocityControl } from '../../support/controlLoops.ts';
 import type { ControllerSetpoint } from '../../../src/core/control/controller.ts';
 import { CASCADE_LIMITS, TABLE_4_GAINS } from '../../../src/core/control/gains.ts';
-import { desiredVelocity } from '../../../src/core/control/positionControl.ts';
-import { RateControl } from '../../../src/core/control/rateControl.ts';
-import { VelocityControl } from '../../../src/core/control/velocityControl.ts';
 import { APC_450_AIRFRAME } from '../../../src/core/index.ts';
 
 const RAD = Math.PI / 180;

@@ -1,7 +1,8 @@
 /** The discrete PID of paper eqs. 19–20 (src/core/control/pid.ts). */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { PositionalPid, type PidGains } from '../../../src/core/control/pid.ts';
+import type { PidGains } from '../../../src/core/control/pid.ts';
+import { PositionalPid } from '../../support/controlLoops.ts';
 import { TABLE_4_GAINS } from '../../../src/core/control/gains.ts';
 
 /** Paper eq. 20, taken literally: u_k = u_{k−1} + Kp·Δe_k + Ki·e_k + Kd·(e_k − 2e_{k−1} + e_{k−2}). */
