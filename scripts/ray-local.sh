@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Runs a command against a fresh, private, local Ray cluster that cannot reach anything outside this
 # machine: a head node with RAY_NUM_CPUS CPUs (default 2) inside a loopback-only network namespace
-# (`unshare -n`, then `lo` up), usage statistics off, its files under a temporary --temp-dir, token
-# authentication off for the head and the drivers alike (RAY_AUTH_MODE=disabled, so a stale
-# ~/.ray/auth_token cannot make drivers fail). The command sees RAY_ADDRESS and the Ray venv's
+# (`unshare -n`, then `lo` up) and a PID namespace of its own (`-p -f --mount-proc`: the `ray stop`
+# at the end sees this cluster's processes only, never another Ray on the machine, and whatever the
+# cluster leaves behind dies with the namespace), usage statistics off, its files under a temporary
+# --temp-dir, token authentication off for the head and the drivers alike (RAY_AUTH_MODE=disabled,
+# so a stale ~/.ray/auth_token cannot make drivers fail). The command sees RAY_ADDRESS and the Ray venv's
 # python as $RAY_PYTHON; the cluster is stopped and its files removed when it ends.
 # By default a Ray head probes cloud-metadata addresses and posts usage statistics even offline: the
 # namespace has no route to anywhere, so it cannot.
@@ -17,7 +19,7 @@ if [ "${QUADSIM_RAY_INSIDE:-}" != 1 ]; then
   command -v unshare >/dev/null || { echo "ray-local: needs unshare (util-linux)" >&2; exit 1; }
   command -v ip >/dev/null || { echo "ray-local: needs ip (iproute2)" >&2; exit 1; }
   PY="$(bash scripts/setup-python.sh --ray | tail -n 1)"
-  if [ "$(id -u)" -eq 0 ]; then NS=(unshare -n); else NS=(unshare -rn); fi
+  if [ "$(id -u)" -eq 0 ]; then NS=(unshare -n -p -f --mount-proc); else NS=(unshare -r -n -p -f --mount-proc); fi
   exec env QUADSIM_RAY_INSIDE=1 RAY_PYTHON="$PWD/${PY#./}" "${NS[@]}" bash "$0" "$@"
 fi
 

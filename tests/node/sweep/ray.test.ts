@@ -2,12 +2,14 @@
  * A real local Ray: scripts/ray-local.sh starts a head node (2 CPUs) inside a loopback-only network
  * namespace (no route off this machine: Ray's cloud-metadata probes and usage statistics cannot leave;
  * RAY_USAGE_STATS_ENABLED=0 too), with a temporary --temp-dir and RAY_AUTH_MODE=disabled for head and
- * driver; scripts/sweep-ray.py runs the plan's shards as Ray tasks with the built CLI and merges them.
+ * driver, in a PID namespace of its own, so its `ray stop` at the end stops that head only: a Ray
+ * process of somebody else's on the machine (a stand-in named `raylet` here) lives on.
+ * scripts/sweep-ray.py runs the plan's shards as Ray tasks with the built CLI and merges them.
  * Its prerequisites are installed through the repo's scripts (setup-python.sh --ray, tsc); a missing
  * one fails the test, it never skips.
  */
-import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { spawn, spawnSync } from 'node:child_process';
+import { copyFileSync, existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -48,14 +50,27 @@ describe('sweeps on Ray', () => {
     const local = join(dir, 'local.csv');
     const ray = join(dir, 'ray.csv');
     run('node', ['lib/bin/quadsim.js', 'sweep', SMALL_PLAN, '--jobs', '1', '--quiet', '--out', local]);
-    run('bash', [
-      'scripts/ray-local.sh',
-      'bash',
-      '-c',
-      '"$RAY_PYTHON" scripts/sweep-ray.py "$0" --out "$1" --shards 4',
-      SMALL_PLAN,
-      ray,
-    ]);
+    // Another Ray's raylet, as `ray stop` finds them: by process name.
+    const decoy = join(dir, 'raylet');
+    copyFileSync(existsSync('/bin/sleep') ? '/bin/sleep' : '/usr/bin/sleep', decoy);
+    const other = spawn(decoy, ['600'], { stdio: 'ignore' });
+    try {
+      run('bash', [
+        'scripts/ray-local.sh',
+        'bash',
+        '-c',
+        '"$RAY_PYTHON" scripts/sweep-ray.py "$0" --out "$1" --shards 4',
+        SMALL_PLAN,
+        ray,
+      ]);
+      // Still running: not gone, not a zombie waiting to be reaped (spawnSync held Node's event loop).
+      const state = existsSync(`/proc/${String(other.pid)}/stat`)
+        ? (readFileSync(`/proc/${String(other.pid)}/stat`, 'utf8').split(') ')[1]?.[0] ?? '')
+        : 'gone';
+      expect(state).toMatch(/^[RS]$/);
+    } finally {
+      other.kill();
+    }
     expect(readFileSync(ray, 'utf8')).toBe(readFileSync(local, 'utf8'));
     expect(readFileSync(local, 'utf8').split('\n')).toHaveLength(12 + 2); // header, 12 runs, final newline
   }, 300_000);
