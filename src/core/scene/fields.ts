@@ -144,6 +144,14 @@ export function list<T extends z.core.SomeType>(
   );
 }
 
+/**
+ * An optional heading or yaw, ° counter-clockwise from east (0 = east, 90 = north), in [−360, 360],
+ * default 0.
+ */
+export function optionalAngleDeg(description: string) {
+  return z.optional(quantity({ unit: '°', min: -360, max: 360, default: 0, description }));
+}
+
 /** One horizontal world coordinate, m (±100 km). */
 const worldCoordinate = (axis: string) =>
   quantity({ unit: 'm', min: -100000, max: 100000, description: `World ENU ${axis}` });

@@ -9,7 +9,7 @@
 import { z } from 'zod/mini';
 import type { FormationShape, FormationSpec } from '../formation/types.ts';
 import { minFormationSpacingM } from '../vehicle/airframe.ts';
-import { described, list, oneOf, quantity, worldPoint } from './fields.ts';
+import { described, list, oneOf, optionalAngleDeg, quantity, worldPoint } from './fields.ts';
 import { idSchema } from './ids.ts';
 import type { SceneDrone } from './scene.ts';
 
@@ -84,14 +84,8 @@ const formationSchema = described(
         "Reference point of the formation, world ENU (x east, y north, z up), m; default the centroid of the members' start positions.",
       ),
     ),
-    headingDeg: z.optional(
-      quantity({
-        unit: '°',
-        min: -360,
-        max: 360,
-        default: 0,
-        description: "Heading of the formation's x axis, counter-clockwise from east (0 = east, 90 = north)",
-      }),
+    headingDeg: optionalAngleDeg(
+      "Heading of the formation's x axis, counter-clockwise from east (0 = east, 90 = north)",
     ),
   }),
   'One formation (paper §4.4): members, shape and spacing (or offsets), reference, heading.',

@@ -7,7 +7,7 @@
 import { z } from 'zod/mini';
 import { MISSION_PAD_IDS, type MissionPad } from '../pads/types.ts';
 import { isFiniteNumber, isRecord, type LocalProblem } from './checks.ts';
-import { described, list, quantity, worldPoint } from './fields.ts';
+import { described, list, optionalAngleDeg, quantity, worldPoint } from './fields.ts';
 import { buryingObstacle, ON_TOP_TOLERANCE_M, surfaceTopsUnder } from './obstacleChecks.ts';
 
 const DEG_TO_RAD = Math.PI / 180;
@@ -25,15 +25,7 @@ const padSchema = described(
       'World ENU z (up) of the surface the pad lies on: 0 on the ground, or an obstacle top',
       'Centre of the pad, world ENU (x east, y north, z up), m; on the ground or on an obstacle top.',
     ),
-    yawDeg: z.optional(
-      quantity({
-        unit: '°',
-        min: -360,
-        max: 360,
-        default: 0,
-        description: "Direction of the pad's rocket (its frame's +x), counter-clockwise from east",
-      }),
-    ),
+    yawDeg: optionalAngleDeg("Direction of the pad's rocket (its frame's +x), counter-clockwise from east"),
   }),
   'One mission pad (Tello EDU): its id, centre and rocket direction.',
 );

@@ -5,7 +5,7 @@
  */
 import { z } from 'zod/mini';
 import type { Obstacle } from '../world/types.ts';
-import { described, describeValue, list, quantity, text, worldPoint } from './fields.ts';
+import { described, describeValue, list, optionalAngleDeg, quantity, text, worldPoint } from './fields.ts';
 
 /** Most obstacles a scene may hold. */
 export const MAX_OBSTACLES = 1000;
@@ -48,14 +48,8 @@ const boxSchema = described(
       }),
       'Full extents of the box before yaw, m, each > 0.',
     ),
-    yawDeg: z.optional(
-      quantity({
-        unit: '°',
-        min: -360,
-        max: 360,
-        default: 0,
-        description: 'Rotation about the vertical through the base centre, counter-clockwise from east',
-      }),
+    yawDeg: optionalAngleDeg(
+      'Rotation about the vertical through the base centre, counter-clockwise from east',
     ),
   }),
   'A box obstacle (paper §4.4): base centre, size, yaw.',

@@ -9,7 +9,16 @@ import { z } from 'zod/mini';
 import { AIRFRAMES, DEFAULT_AIRFRAME_NAME } from '../vehicle/airframe.ts';
 import { checkDroneList, checkWindChanges, isRecord, isWholeMultiple } from './checks.ts';
 import { controllerSchema } from './controller.ts';
-import { described, describeValue, list, oneOf, quantity, text, worldPoint } from './fields.ts';
+import {
+  described,
+  describeValue,
+  list,
+  oneOf,
+  optionalAngleDeg,
+  quantity,
+  text,
+  worldPoint,
+} from './fields.ts';
 import { checkFormations } from './formationChecks.ts';
 import { formationsSchema } from './formations.ts';
 import { idSchema } from './ids.ts';
@@ -250,14 +259,8 @@ const droneSchema = described(
       airframe: z.optional(airframeNameSchema),
       overrides: z.optional(airframeOverridesSchema),
       position: z.optional(positionSchema),
-      yawDeg: z.optional(
-        quantity({
-          unit: '°',
-          min: -360,
-          max: 360,
-          default: 0,
-          description: 'Initial heading, ENU: counter-clockwise from east (0 = facing east, 90 = north)',
-        }),
+      yawDeg: optionalAngleDeg(
+        'Initial heading, ENU: counter-clockwise from east (0 = facing east, 90 = north)',
       ),
       controller: z.optional(controllerSchema),
     })
