@@ -1,6 +1,6 @@
 /**
  * A shard worker of the page's simulation worker (a nested module Web Worker, started by
- * shardPool.ts in a cross-origin-isolated page): says `ready` once loaded, then runs `runShard`
+ * the shard pool in a cross-origin-isolated page: pageThreads.ts, shardPool.ts): says `ready` once loaded, then runs `runShard`
  * (src/host/shards/shardLoop.ts) for every `attach` message, one simulation at a time, until that
  * simulation ends it. Anything else is logged and ignored.
  */
