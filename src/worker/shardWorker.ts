@@ -1,8 +1,8 @@
 /**
- * A shard worker of the page's simulation worker (a nested module Web Worker, started by
- * the shard pool in a cross-origin-isolated page: pageThreads.ts, shardPool.ts): says `ready` once loaded, then runs `runShard`
- * (src/host/shards/shardLoop.ts) for every `attach` message, one simulation at a time, until that
- * simulation ends it. Anything else is logged and ignored.
+ * A shard worker of the page's simulation worker (a nested module Web Worker, started by the shard
+ * pool in a cross-origin-isolated page: pageThreads.ts, shardPool.ts): says `ready` once loaded, then
+ * runs `runShard` (src/host/shards/shardLoop.ts) for every `attach` message, one simulation at a time,
+ * until that simulation ends it. Anything else is logged and ignored.
  */
 import { CONTROL_BYTES, reportFailure, type ShardWorkerData } from '../host/shards/protocol.ts';
 import { runShard, shardDataProblem } from '../host/shards/shardLoop.ts';
