@@ -101,11 +101,17 @@ else {
 function handle(message: ToSimulation): void {
   if (message.type !== 'controllers') return loop.handle(message);
   messages.hold('controllers');
-  void loadControllerModules(message.urls).then(({ kinds, problems, registry }) => {
-    if (registry !== undefined) loop.setControllers(registry);
-    host.post({ type: 'controllers', kinds, problems });
-    messages.unhold('controllers');
-  });
+  void loadControllerModules(message.urls)
+    .catch((error: unknown) => ({
+      kinds: [],
+      problems: [`controller modules: ${error instanceof Error ? error.message : String(error)}`],
+      registry: undefined,
+    }))
+    .then(({ kinds, problems, registry }) => {
+      if (registry !== undefined) loop.setControllers(registry);
+      host.post({ type: 'controllers', kinds, problems });
+      messages.unhold('controllers');
+    });
 }
 
 /** The number of drones a scene's text lists (0 when it is not a scene: the loop then says why). */
