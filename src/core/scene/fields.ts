@@ -2,7 +2,7 @@
  * Building blocks of the scene schema (paper §4.4): zod fields that carry their unit, a description
  * for the exported JSON Schema, and error messages that say what was expected and what was found.
  * The schema is written with zod's tree-shakable `zod/mini` API: the browser's simulation worker
- * parses scenes, and classic zod would weigh about 13 kB gzip more there (docs/benchmarks.md).
+ * parses scenes, and classic zod weighed about 10 kB gzip more there (docs/benchmarks.md).
  */
 import { z } from 'zod/mini';
 
