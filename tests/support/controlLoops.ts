@@ -80,8 +80,8 @@ import type { Airframe } from '../../src/core/vehicle/airframe.ts';
 
 /**
  * One loop of the cascade: the paper's discrete PID (eqs. 19–20), evaluated in the positional form
- * with output limits, conditional integration and optional integral separation (see the module
- * comment; it equals the paper's incremental eq. 20 whenever nothing saturates). Call
+ * with output limits, conditional integration and optional integral separation (see pid.ts's
+ * header; it equals the paper's incremental eq. 20 whenever nothing saturates). Call
  * `update` once per control period with error = desired − actual, in the loop's own units.
  * (A block of its own for `pidStep`.)
  */
