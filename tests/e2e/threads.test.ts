@@ -9,7 +9,7 @@
  */
 import type { ConsoleMessage, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { firstDroneOf, sceneFile } from '../support/scenes.ts';
+import { onGrid, withDrones } from '../support/scenes.ts';
 import { launch, pollUntil, waitForSimulator, type Browser, type QuadsimWindow } from './browser.ts';
 
 const PERIODS = 40;
@@ -28,14 +28,7 @@ afterAll(async () => {
 
 /** turbulence.json with 12 drones on a 3 m grid (the wind differs per drone: the states differ). */
 function gridScene(): object {
-  const file = sceneFile('turbulence');
-  const template = firstDroneOf(file);
-  file.initial.drones = Array.from({ length: 12 }, (_, i) => ({
-    ...template,
-    id: `d${String(i)}`,
-    position: { x: (i % 4) * 3, y: Math.floor(i / 4) * 3, z: 0 },
-  }));
-  return file;
+  return withDrones('turbulence', 12, onGrid(4, 3, 0));
 }
 
 interface Flown {

@@ -13,17 +13,10 @@ import {
   type ShardWorkerData,
 } from '../../src/host/shards/protocol.ts';
 import { createShardedSimulationWith, type StartShardWorkers } from '../../src/host/shards/shards.ts';
-import { buildScene, firstDroneOf, sceneFile } from '../support/scenes.ts';
+import { buildScene, withDrones } from '../support/scenes.ts';
 
 function scene(count: number): Scene {
-  const file = sceneFile('default');
-  const template = firstDroneOf(file);
-  file.initial.drones = Array.from({ length: count }, (_, i) => ({
-    ...template,
-    id: `d${String(i)}`,
-    position: { x: i * 2, y: 0, z: 0 },
-  }));
-  return buildScene(file);
+  return buildScene(withDrones('default', count, (i) => ({ x: i * 2, y: 0, z: 0 })));
 }
 
 describe('the per-step timeout', () => {

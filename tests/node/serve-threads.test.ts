@@ -9,7 +9,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { parseSceneText, Simulation } from '../../src/core/index.ts';
 import { startServer, type RunningServer } from '../../src/node/serve.ts';
 import { serveMain } from '../../src/node/serveMain.ts';
-import { firstDroneOf, sceneFile } from '../support/scenes.ts';
+import { onGrid, withDrones } from '../support/scenes.ts';
 
 let server: RunningServer | undefined;
 
@@ -20,14 +20,7 @@ afterEach(async () => {
 
 /** turbulence.json with 6 drones on a 3 m grid. */
 function gridSceneText(): string {
-  const file = sceneFile('turbulence');
-  const template = firstDroneOf(file);
-  file.initial.drones = Array.from({ length: 6 }, (_, i) => ({
-    ...template,
-    id: `d${String(i)}`,
-    position: { x: (i % 3) * 3, y: Math.floor(i / 3) * 3, z: 0 },
-  }));
-  return JSON.stringify(file);
+  return JSON.stringify(withDrones('turbulence', 6, onGrid(3, 3, 0)));
 }
 
 /** Every number of every drone's state and battery, as text that differs when any bit does. */

@@ -19,7 +19,8 @@ import type { HeadlessSimulator } from '../../src/host/headless.ts';
 import { createHeadlessSimulatorOnThreads } from '../../src/node/shards/headless.ts';
 import { createShardedSimulation, type ShardedSimulation } from '../../src/node/shards/shardedSimulation.ts';
 import { workerEntry } from '../../src/node/workerEntry.ts';
-import { firstDroneOf, sceneFile, sceneText } from '../support/scenes.ts';
+import type { SceneFile } from '../../src/core/scene/schema.ts';
+import { onGrid, sceneText, withDrones } from '../support/scenes.ts';
 
 interface Output {
   readonly csv: string;
@@ -45,14 +46,12 @@ function run(scene: string, script: string, durationS: number, threads: number):
 
 /** Drones on a line along x at 2 m height, `spacingM` apart, the first facing east and the last west. */
 function lineScene(count: number, spacingM: number): string {
-  const file = sceneFile('default');
-  const template = firstDroneOf(file);
-  file.initial.drones = Array.from({ length: count }, (_, i) => ({
-    ...template,
-    id: `d${String(i)}`,
-    position: { x: i * spacingM, y: 0, z: 2 },
-    yawDeg: i === count - 1 ? 180 : 0,
-  }));
+  const file = withDrones(
+    'default',
+    count,
+    (i) => ({ x: i * spacingM, y: 0, z: 2 }),
+    (i) => ({ yawDeg: i === count - 1 ? 180 : 0 }),
+  );
   return JSON.stringify(file);
 }
 
@@ -76,14 +75,7 @@ function sameBits(a: ShardedSimulation, b: ShardedSimulation): boolean {
 
 describe('a run on several threads', () => {
   it('writes the same bytes as one thread with turbulence (turbulence.json, 12 drones)', () => {
-    const file = sceneFile('turbulence');
-    const template = firstDroneOf(file);
-    file.initial.drones = Array.from({ length: 12 }, (_, i) => ({
-      ...template,
-      id: `d${String(i)}`,
-      position: { x: (i % 4) * 3, y: Math.floor(i / 4) * 3, z: 3 },
-    }));
-    const scene = JSON.stringify(file);
+    const scene = JSON.stringify(withDrones('turbulence', 12, onGrid(4, 3, 3)));
     const script = ['all: forward 150 &', 'wait 1', 'd5: cw 90', 'all: land'].join('\n');
     const one = run(scene, script, 8, 1);
     expect(one.csv.split('\n').length).toBe(1 + 12 * 801); // the header and 8 s at 100 Hz
@@ -147,7 +139,7 @@ describe('a run on several threads', () => {
     // The workers now do each drone's bookkeeping too (sim/droneSteps.ts): which drones are integrated,
     // batteries, motor times, accelerations, take-offs above every surface. A small battery empties in
     // flight, so the battery-empty landing and the touchdowns come from the workers' reports.
-    const file = JSON.parse(lineScene(12, 2)) as ReturnType<typeof sceneFile>;
+    const file = JSON.parse(lineScene(12, 2)) as SceneFile;
     file.initial.drones.forEach((d, i) => {
       d.position = { x: 2 * i, y: 0, z: 0 };
       d.overrides = { ...d.overrides, batteryWh: 0.02 + 0.002 * i };

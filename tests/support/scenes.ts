@@ -32,6 +32,38 @@ export function firstDroneOf(file: SceneFile): SceneFile['initial']['drones'][nu
   return d;
 }
 
+type SceneDroneEntry = SceneFile['initial']['drones'][number];
+
+/**
+ * The example scene `name` with its first drone copied `count` times: ids `d0`, `d1`, …, drone `i` at
+ * `at(i)` (world ENU, m) and with `more(i)`'s fields on top.
+ */
+export function withDrones(
+  name: string,
+  count: number,
+  at: (i: number) => { x: number; y: number; z: number },
+  more: (i: number) => Partial<SceneDroneEntry> = () => ({}),
+): SceneFile {
+  const file = sceneFile(name);
+  const template = firstDroneOf(file);
+  file.initial.drones = Array.from({ length: count }, (_, i) => ({
+    ...template,
+    id: `d${String(i)}`,
+    position: at(i),
+    ...more(i),
+  }));
+  return file;
+}
+
+/** Drone `i` of a grid `columns` wide with `spacingM` between neighbours, at height `z` (for `withDrones`). */
+export const onGrid =
+  (columns: number, spacingM: number, z: number) =>
+  (i: number): { x: number; y: number; z: number } => ({
+    x: (i % columns) * spacingM,
+    y: Math.floor(i / columns) * spacingM,
+    z,
+  });
+
 /** Validates a scene file (fails the test with every problem if it is rejected). */
 export function buildScene(file: SceneFile): Scene {
   const r = parseScene(file);

@@ -10,7 +10,7 @@ import type { Scene } from '../../src/core/index.ts';
 import { READY, reportFailure, type ShardWorkerData } from '../../src/host/shards/protocol.ts';
 import { pooledStepping, ShardPool } from '../../src/worker/shardPool.ts';
 import type { ToShard } from '../../src/worker/shardWorker.ts';
-import { buildScene, firstDroneOf, sceneFile } from '../support/scenes.ts';
+import { buildScene, withDrones } from '../support/scenes.ts';
 
 /** A stand-in for a nested Web Worker: `behave` answers what it is sent. */
 class FakeWorker {
@@ -57,14 +57,7 @@ function spawner(workers: FakeWorker[], make: () => FakeWorker): (name: string) 
 }
 
 function scene(count: number): Scene {
-  const file = sceneFile('default');
-  const template = firstDroneOf(file);
-  file.initial.drones = Array.from({ length: count }, (_, i) => ({
-    ...template,
-    id: `d${String(i)}`,
-    position: { x: i * 2, y: 0, z: 0 },
-  }));
-  return buildScene(file);
+  return buildScene(withDrones('default', count, (i) => ({ x: i * 2, y: 0, z: 0 })));
 }
 
 describe('ShardPool', () => {

@@ -6,18 +6,11 @@
  */
 import { describe, expect, it } from 'vitest';
 import { FleetShard, fleetStorageBytes, Simulation, type Scene } from '../../../src/core/index.ts';
-import { buildScene, firstDroneOf, sceneFile } from '../../support/scenes.ts';
+import { buildScene, onGrid, withDrones } from '../../support/scenes.ts';
 
 /** turbulence.json with `count` drones on a 3 m grid at 2 m, every one addressed by `all:`. */
 function gridScene(count: number): Scene {
-  const file = sceneFile('turbulence');
-  const template = firstDroneOf(file);
-  file.initial.drones = Array.from({ length: count }, (_, i) => ({
-    ...template,
-    id: `d${String(i)}`,
-    position: { x: (i % 4) * 3, y: Math.floor(i / 4) * 3, z: 2 },
-  }));
-  return buildScene(file);
+  return buildScene(withDrones('turbulence', count, onGrid(4, 3, 2)));
 }
 
 /** Every number of every drone's state and battery, as text that differs when any bit does. */
