@@ -20,6 +20,7 @@ export {
   type SimulationOptions,
 } from './sim/simulation.ts';
 export type { FlightPhase } from './sim/drone.ts';
+export { FLIGHT_PHASES } from './sim/droneSteps.ts';
 export type { DroneView } from './sim/droneView.ts';
 export { ScriptRunner } from './sim/scriptRunner.ts';
 export { FleetShard, fleetStorageBytes } from './sim/fleetShard.ts';

@@ -8,7 +8,8 @@
  * Split as PX4 splits its controllers, one small unit per loop: positionControl.ts (position →
  * velocity), velocityControl.ts (velocity → tilt and lift), attitudeControl.ts (attitude → rates),
  * rateControl.ts (rates → rotor-speed offsets) and mixer.ts; this file wires them, keeping every
- * loop's numbers in one Float64Array per controller (the loops' `…Into`/`…Loop` functions work on it).
+ * loop's state in one Float64Array per controller and their arguments in one scratch block all
+ * controllers share (the loops' `…From`/`…Loop` functions work on them).
  * Units follow docs/control.md. For airframes other than Table 2 the outputs are rescaled so each loop
  * keeps the bandwidth Table 4 gives the Table 2 airframe (see `loopScales`).
  */

@@ -10,6 +10,7 @@ import { createCommandSetpoint, type CommandSetpoint } from '../tasks/setpoint.t
 import { CascadeController } from '../control/cascade.ts';
 import type { BuiltController } from './controllers.ts';
 import { FlightControl } from './flightControl.ts';
+import { hypot3 } from '../math/hypot.ts';
 import { eulerFromQuaternion, type EulerZyx } from '../math/quaternion.ts';
 import type { Airframe } from '../vehicle/airframe.ts';
 import { buildVehicleModel, hoverRotorSpeedRadPerS, type VehicleModel } from '../vehicle/model.ts';
@@ -284,7 +285,7 @@ export class Drone {
       this.onSurface = false;
       return undefined;
     }
-    const impactSpeed = Math.hypot(s[VX] ?? 0, s[VY] ?? 0, s[VZ] ?? 0);
+    const impactSpeed = hypot3(s[VX] ?? 0, s[VY] ?? 0, s[VZ] ?? 0);
     const wasAirborne = !this.onSurface;
     this.restOn(surfaceZ);
     if (this.phase === 'crashed') return undefined;

@@ -20,7 +20,7 @@ import { PZ, ROTOR0, STATE_SIZE, VX, VY, VZ } from '../vehicle/state.ts';
 export const FLIGHT_PHASES = ['grounded', 'flying', 'openLoop', 'falling', 'crashed'] as const;
 
 /** `Fleet.phase` of a flying drone. */
-export const PHASE_FLYING = 1;
+export const PHASE_FLYING = FLIGHT_PHASES.indexOf('flying');
 
 /** `Fleet.report` bit: the drone left the surface it was on and is above every surface (`takeoff`). */
 export const REPORT_TOOK_OFF = 1;
@@ -104,8 +104,9 @@ export function endDrones(fleet: Fleet, dtS: number, from: number, to: number): 
 
 /** Drones [from, to)'s whole share of a physics step of `dtS` seconds (module comment). */
 export function stepDrones(fleet: Fleet, dtS: number, from: number, to: number): void {
+  const start = from > 0 ? from : 0;
   const end = to < fleet.count ? to : fleet.count;
-  beginDrones(fleet, from, end);
-  integrateFleet(fleet, dtS, from, end);
-  endDrones(fleet, dtS, from, end);
+  beginDrones(fleet, start, end);
+  integrateFleet(fleet, dtS, start, end);
+  endDrones(fleet, dtS, start, end);
 }

@@ -18,7 +18,8 @@ export class Battery {
 
   constructor(
     airframe: Airframe,
-    private readonly cell: Float64Array = new Float64Array(1),
+    /** Where the energy lives: the fleet's slot of this drone (`Fleet.batteryEnergyJ`). */
+    private readonly cell: Float64Array,
   ) {
     this.capacityJ = airframe.batteryWh * JOULES_PER_WH;
     this.energyJ = this.capacityJ;

@@ -1,8 +1,8 @@
 /**
  * Every drone's physics in structure-of-arrays form: one strided buffer per quantity, drone `d` at
- * `d × stride`. The simulation fills the per-drone inputs (air velocity, air density, thrust factors,
- * which drones to integrate) and the rotor commands, then `integrateFleet` (integrator.ts) advances all
- * drones in one loop. Each `Drone` keeps views (`subarray`) of its own slices, so the controllers, the
+ * `d × stride`. The simulation fills the per-drone inputs (air velocity, air density, thrust factors)
+ * and the rotor commands, then `stepDrones` (sim/droneSteps.ts) decides which drones to integrate and
+ * `integrateFleet` (integrator.ts) advances them in one loop. Each `Drone` keeps views (`subarray`) of its own slices, so the controllers, the
  * tasks and the hosts read the same memory the step writes.
  *
  * The inputs are plain numbers per drone or per rotor, set before each physics step, so effects that
@@ -27,8 +27,8 @@ export const MOTOR_LAG_ENTRIES = 5;
 /**
  * Where a fleet's buffers live. All of them are views of one buffer of `fleetByteLength(count)` bytes;
  * by default a new `ArrayBuffer`. A `SharedArrayBuffer` lets other threads build a `Fleet` on the same
- * memory (`attach`) and run `integrateFleet` over their own drone ranges: the step reads and writes
- * only the integrated drones' slices (integrator.ts), so disjoint ranges never touch the same bytes.
+ * memory (`attach`) and run `stepDrones` over their own drone ranges: the step reads and writes only
+ * those drones' slices (sim/droneSteps.ts, integrator.ts), so disjoint ranges never touch the same bytes.
  */
 export interface FleetStorage {
   /** Memory for a new fleet: called once with the bytes needed; the fleet initialises it. */
@@ -84,12 +84,10 @@ export class Fleet {
   readonly densityRatio: Float64Array;
   /** Input: each rotor's thrust factor (4 per drone; 1 out of ground effect), multiplying eq. 11's thrust. */
   readonly rotorThrustFactor: Float64Array;
-  /** Input: 1 where the drone is integrated this step, 0 where it rests (skipped). */
+  /** 1 where the drone is integrated this step, 0 where it rests (skipped); set by `beginDrones` (sim/droneSteps.ts). */
   readonly integrate: Uint8Array;
   /** Input: the acceleration of gravity at each drone, m/s² (paper eq. 8; the model's: the scene's `physics.gravityMps2`, default Table 2's 9.8). */
   readonly gravityMps2: Float64Array;
-  /** The step `integrateFleet` runs now, s (a field, not an argument: see dynamics.ts). */
-  stepS = 0;
   /** Each drone's vehicle model (drones with equal airframes share one). */
   readonly models: readonly VehicleModel[];
   /** @internal The rotor quantities of each drone's last step (rotorBlock.ts, `ROTOR_BLOCK` each). */

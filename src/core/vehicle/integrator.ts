@@ -36,7 +36,6 @@ export function integrateFleet(fleet: Fleet, dtS: number, fromDrone = 0, toDrone
   const lag = fleet.motorLag;
   const step = _step;
   const unused = _unused;
-  fleet.stepS = dtS;
   step[STEP_DT] = dtS;
   step[STEP_HALF] = 0.5 * dtS;
   step[STEP_SIXTH] = dtS / 6;

@@ -157,7 +157,7 @@ export function prepareRotors(
     const tip = w * m.propellerRadiusM;
     b[bo + R_INVERSE_TIP_SPEED + i] = tip > 1 ? 1 / tip : 0;
   }
-  // The sums in still air (all `derivativeAt` needs with the side thrust off: no in-plane airspeed).
+  // The sums in still air (all `rigidStep` needs with the side thrust off: no in-plane airspeed).
   rotorSums(b, bo, m, false, NO_WIND_IN_PLANE, b, bo + R_SUMS);
   if (m.sideThrustScale === 0) return;
   // With side thrust: what its stage-dependent terms need, summed over the rotors once per step.
@@ -198,7 +198,7 @@ export function columnSums(b: Float64Array, bo: number, m: VehicleModel, column:
   let exact = 1;
   const scale = b[bo + R_SIDE_SCALE] ?? 0;
   for (let i = 0; i < 4; i++) {
-    // Table 1 at this rotor's speed, columns `column` and `column + 1`, scaled (`sideThrustColumns`).
+    // Table 1 at this rotor's speed, columns `column` and `column + 1`, scaled (`sideThrustColumnPair`).
     const pair = bo + R_SIDE_PAIRS + 2 * i;
     sideThrustColumnPair(b, bo + R_RPM + i, column, b, pair);
     const low = (b[pair] ?? 0) * scale;
@@ -253,8 +253,8 @@ const NO_WIND_IN_PLANE = new Float64Array(4);
  * The rotors' forces and moments about the CoG and their angular momentum (paper eqs. 4–7, 11, 12,
  * Table 1), summed over the rotors into `sums[so + FX … so + H]`; the in-plane air is `plane` (layout
  * `IN_PLANE` … above), its Table 1 column's side thrust per rotor `R_SIDE_PAIRS` (`columnSums` first).
- * With the side thrust off they do not depend on
- * the stage's state, so `prepareRotors` runs this once per step instead of once per stage.
+ * With the side thrust off they do not depend on the stage's state, so `prepareRotors` runs this once
+ * per step instead of once per stage.
  */
 export function rotorSums(
   b: Float64Array,
