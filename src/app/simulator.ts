@@ -12,7 +12,7 @@ import { mountUi } from './ui/mount.ts';
 import { installStyles } from './ui/styles.ts';
 import { SimulationClient, type SimulationPort } from './simulationClient.ts';
 import { createRemoteClient, resolveServerUrl } from './remoteClient.ts';
-import { pageThreads } from '../worker/workerName.ts';
+import { MAX_PAGE_THREADS, pageThreads } from '../worker/workerName.ts';
 import { createSimulationWorker } from './workerSpawn.ts';
 
 /** The default scene (scenes/default.json) as JSON text. */
@@ -55,7 +55,9 @@ function startClient(options: SimulatorOptions): SimulationClient {
     const modules = options.controllerModules ?? [];
     const threads = pageThreads(options.threads);
     if (options.threads !== undefined && threads === undefined)
-      console.warn(`quadsim: threads must be a whole number 1–16, got ${String(options.threads)}; ignored`);
+      console.warn(
+        `quadsim: threads must be a whole number 1–${String(MAX_PAGE_THREADS)}, got ${String(options.threads)}; ignored`,
+      );
     return new SimulationClient((onMessage, onError) => spawnWorker(threads, onMessage, onError), {
       defaultSceneText: DEFAULT_SCENE_TEXT,
       ...(scene === undefined ? {} : { scene }),

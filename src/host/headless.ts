@@ -28,7 +28,7 @@ import {
 } from '../core/index.ts';
 import { packSnapshot, sceneInfo } from './pack.ts';
 import type { SceneInfo } from './protocol.ts';
-import { simulationOnThisThread } from './shards/shards.ts';
+import { simulationOnThisThread } from './shards/onThisThread.ts';
 import { snapshotLength } from './snapshot.ts';
 import { decodeState, type SimulatorState } from './state.ts';
 import {

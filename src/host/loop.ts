@@ -10,7 +10,7 @@ import { parseSceneText, type ControllerRegistry, type Reply, type Scene } from 
 import type { SimulationStepping } from './headlessApi.ts';
 import { packSnapshot, sceneInfo } from './pack.ts';
 import type { FromSimulation, ToSimulation } from './protocol.ts';
-import { simulationOnThisThread } from './shards/shards.ts';
+import { simulationOnThisThread } from './shards/onThisThread.ts';
 import { snapshotLength } from './snapshot.ts';
 
 /** What the loop needs from its host (the worker global scope, the Node server, or a test's fakes). */

@@ -3,7 +3,7 @@
  * copied), a header then one fixed-size record per drone. World ENU, SI units, as the core.
  * The layout is the contract between the simulation hosts, the view and the page.
  */
-import type { FlightPhase, WeatherKind } from '../core/index.ts';
+import { FLIGHT_PHASES, type WeatherKind } from '../core/index.ts';
 
 /** Header slots. */
 export const H = {
@@ -70,7 +70,8 @@ export const D = {
 export const DRONE_STRIDE = 24;
 
 export const WEATHER_KINDS: readonly WeatherKind[] = ['clear', 'rain', 'snow', 'fog'];
-export const FLIGHT_PHASES: readonly FlightPhase[] = ['grounded', 'flying', 'openLoop', 'falling', 'crashed'];
+/** The flight phases in the order of their codes (the core's: the snapshot carries the fleet's code). */
+export { FLIGHT_PHASES };
 
 /** Length in float64s of a snapshot for `droneCount` drones. */
 export function snapshotLength(droneCount: number): number {

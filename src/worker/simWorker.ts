@@ -17,7 +17,7 @@ import {
 import type { SimulationStepping } from '../host/headlessApi.ts';
 import { SimulationLoop, type LoopHost } from '../host/loop.ts';
 import type { FromSimulation, ToSimulation } from '../host/protocol.ts';
-import { simulationOnThisThread } from '../host/shards/shards.ts';
+import { simulationOnThisThread } from '../host/shards/onThisThread.ts';
 import { HeldMessages } from './heldMessages.ts';
 import { threadsPlan } from './threadsPlan.ts';
 import { threadsOfWorkerName } from './workerName.ts';
@@ -77,7 +77,12 @@ const messages = new HeldMessages<ToSimulation>(handle, (message) =>
     ? 'threads'
     : undefined,
 );
-scope.onmessage = (event) => messages.push(event.data);
+// A returned snapshot buffer is the loop's at once, held messages or not: the running scene keeps
+// snapshotting meanwhile, and would allocate a buffer for each.
+scope.onmessage = (event) => {
+  if (event.data.type === 'recycle') loop.handle(event.data);
+  else messages.push(event.data);
+};
 
 if ('why' in plan) console.info(`quadsim: one simulation worker (${plan.why})`);
 else {

@@ -36,7 +36,7 @@ export interface ThreadsContext {
  */
 export function threadsPlan(context: ThreadsContext): ThreadsPlan {
   if (!context.isolated || typeof SharedArrayBuffer === 'undefined')
-    return { why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)' };
+    return { why: 'the page is not cross-origin isolated (COOP and COEP headers: docs/browser.md, Threads)' };
   const asked = context.asked;
   if (asked !== undefined) {
     if (asked === 1) return { why: 'the page asked for one thread' };

@@ -123,7 +123,7 @@ describe('the page on several threads', () => {
     );
     expect(threaded.log.some((l) => /\(12 drones\) on 2 threads$/.test(l))).toBe(true);
     expect(single.log).toEqual([
-      'quadsim: one simulation worker (the page is not cross-origin isolated (docs/embedding: COOP and COEP headers))',
+      'quadsim: one simulation worker (the page is not cross-origin isolated (COOP and COEP headers: docs/browser.md, Threads))',
     ]);
     expect(threaded.timeS).toBeCloseTo(PERIODS * 0.02, 9);
     expect(single.timeS).toBe(threaded.timeS);

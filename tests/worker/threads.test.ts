@@ -40,7 +40,7 @@ describe('the simulation worker name', () => {
 describe('threadsPlan', () => {
   it('is one worker without cross-origin isolation, whatever the page asks', () => {
     expect(threadsPlan({ isolated: false, cores: 8, asked: 4 })).toEqual({
-      why: 'the page is not cross-origin isolated (docs/embedding: COOP and COEP headers)',
+      why: 'the page is not cross-origin isolated (COOP and COEP headers: docs/browser.md, Threads)',
     });
   });
 

@@ -20,6 +20,9 @@
  * it (its own `advance`, a host loop) runs on every thread.
  */
 import { fleetStorageBytes, Simulation, type Scene, type SimulationOptions } from '../../core/index.ts';
+import { simulationOnThisThread, stepped, type ChunkShares, type ShardedSimulation } from './onThisThread.ts';
+
+export { simulationOnThisThread, type ChunkShares, type ShardedSimulation } from './onThisThread.ts';
 import {
   CLAIM,
   claimWord,
@@ -66,30 +69,6 @@ export interface ShardOptions {
   readonly stepTimeoutMs?: number;
 }
 
-/** How the chunks of the steps so far were shared (`ShardedSimulation.shares`). */
-export interface ChunkShares {
-  /** Chunks of every step so far. */
-  readonly chunks: number;
-  /** Of them, taken by the workers (the rest by the simulation's thread). */
-  readonly byWorkers: number;
-}
-
-/** A simulation and the one call that steps it on every thread; `dispose` ends the workers. */
-export interface ShardedSimulation {
-  /** The simulation; its own `step()` and `advance()` are the sharded ones. */
-  readonly sim: Simulation;
-  /** Threads in use (1: the simulation alone). */
-  readonly threads: number;
-  /** One physics step of `sim` (its `step()`, spread over the threads). */
-  step(): void;
-  /** Whole physics steps covering `seconds` of simulated time (`Simulation.advance`). */
-  advance(seconds: number): void;
-  /** How the chunks were shared so far (the workers' part says how much of a core they had). */
-  shares(): ChunkShares;
-  /** Ends the workers; `step` then runs on this thread alone (after a failed step, it throws). Idempotent. */
-  dispose(): void;
-}
-
 /**
  * How a host starts one simulation's shard workers: each runs `runShard` (shardLoop.ts) on its data
  * and reports readiness and failure in the control block only. Returns how to let them go once the
@@ -104,25 +83,10 @@ export function threadsProblem(threads: number): string | undefined {
     : `threads must be a whole number 1–${String(MAX_THREADS)}, got ${String(threads)}`;
 }
 
-function stepped(sim: Simulation, threads: number, shares: () => ChunkShares, dispose: () => void) {
-  return { sim, threads, step: () => sim.step(), advance: (s: number) => sim.advance(s), shares, dispose };
-}
-
-/** `scene`'s simulation on this thread alone (what one thread, or a host without workers, runs). */
-export function simulationOnThisThread(scene: Scene, simOptions: SimulationOptions): ShardedSimulation {
-  const none = { chunks: 0, byWorkers: 0 };
-  return stepped(
-    new Simulation(scene, simOptions),
-    1,
-    () => none,
-    () => undefined,
-  );
-}
-
 /**
  * Builds `scene`'s simulation stepped on `options.threads` threads, the workers started by `start`
- * (module comment). With one thread, or fewer drones than threads (nothing to share), no worker
- * starts. Blocks until the workers are ready; throws if one fails to start or `threads` is out of range.
+ * (module comment). It runs on at most one thread per drone: with one thread, or one drone, no
+ * worker starts. Blocks until the workers are ready; throws if one fails to start or `threads` is out of range.
  */
 export function createShardedSimulationWith(
   scene: Scene,

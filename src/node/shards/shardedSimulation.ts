@@ -58,8 +58,8 @@ const startWorkerThreads: StartShardWorkers = (data) => {
 };
 
 /**
- * Builds `scene`'s simulation stepped on `options.threads` threads (src/host/shards/shards.ts). With
- * one thread, or fewer drones than threads, no worker starts. Blocks until the workers are ready;
+ * Builds `scene`'s simulation stepped on `options.threads` threads (src/host/shards/shards.ts). At
+ * most one thread per drone: with one thread, or one drone, no worker starts. Blocks until the workers are ready;
  * throws if one fails to start (its message on stderr) or `threads` is out of range.
  */
 export function createShardedSimulation(
