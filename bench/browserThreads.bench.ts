@@ -15,6 +15,7 @@ import { join } from 'node:path';
 import { chromium } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS } from '../tests/e2e/browser.ts';
 import { DIST, ensureBuild, serveDist } from '../tests/e2e/dist.ts';
+import { sceneWith } from './benchScene.ts';
 
 function flag(name: string, fallback: number): number {
   const i = process.argv.indexOf(`--${name}`);
@@ -29,25 +30,9 @@ const threads = flag('threads', 2);
 const sliceS = flag('slice', 3);
 const rounds = flag('rounds', 3);
 
-/** The bench scene: `drones` drones on a 2 m grid at 5 m in a 4 m/s west wind with turbulence. */
+/** The bench scene (benchScene.ts): `drones` drones on a 2 m grid at 5 m in a 4 m/s west wind with turbulence. */
 function sceneText(): string {
-  const side = Math.ceil(Math.sqrt(drones));
-  return JSON.stringify({
-    metadata: { name: `browser-threads-${String(drones)}` },
-    environment: {
-      temperatureC: 25,
-      pressureKPa: 101.325,
-      wind: { speedMps: 4, fromDeg: 270, turbulence: { intensityMps: 0.5 } },
-    },
-    initial: {
-      drones: Array.from({ length: drones }, (_, i) => ({
-        id: `d${String(i)}`,
-        position: { x: (i % side) * 2, y: Math.floor(i / side) * 2, z: 5 },
-        overrides: { batteryWh: 10000 },
-      })),
-    },
-    weather: { kind: 'clear' },
-  });
+  return JSON.stringify(sceneWith(drones));
 }
 
 /** CPU seconds (user + system) of every process whose command line names `marker`. */

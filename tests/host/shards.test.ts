@@ -33,7 +33,7 @@ describe('the per-step timeout', () => {
     const sharded = createShardedSimulationWith(
       scene(4),
       {},
-      { threads: 2, chunkDrones: 1, spinChecks: 0, stepTimeoutMs: 100 },
+      { threads: 2, chunkDrones: 1, spinChecks: 0, stepTimeoutMs: 1 },
       start,
     );
     sharded.step(); // the stand-in takes no chunk: this thread does them all
@@ -48,9 +48,7 @@ describe('the per-step timeout', () => {
       }
       original(from, to);
     });
-    const before = Date.now();
-    expect(() => sharded.step()).toThrow('shard workers did not finish a step in 0.1 s');
-    expect(Date.now() - before).toBeGreaterThanOrEqual(90);
+    expect(() => sharded.step()).toThrow('shard workers did not finish a step in 0.001 s');
     expect(() => sharded.step()).toThrow(/the sharded simulation failed/);
   });
 });

@@ -10,6 +10,7 @@ import { parseSceneText, Simulation } from '../../src/core/index.ts';
 import { startServer, type RunningServer } from '../../src/node/serve.ts';
 import { serveMain } from '../../src/node/serveMain.ts';
 import { onGrid, withDrones } from '../support/scenes.ts';
+import { stateFingerprint } from '../support/sim.ts';
 
 let server: RunningServer | undefined;
 
@@ -21,15 +22,6 @@ afterEach(async () => {
 /** turbulence.json with 6 drones on a 3 m grid. */
 function gridSceneText(): string {
   return JSON.stringify(withDrones('turbulence', 6, onGrid(3, 3, 0)));
-}
-
-/** Every number of every drone's state and battery, as text that differs when any bit does. */
-function fingerprint(sim: Simulation): string {
-  return sim.internalDrones
-    .map((d) =>
-      [...d.state, d.battery.energyJ].map((v) => (Object.is(v, -0) ? '-0' : v.toString())).join(','),
-    )
-    .join('\n');
 }
 
 const COMMANDS = ['all: takeoff', 'd4: up 50'];
@@ -59,7 +51,7 @@ describe('quadsim serve --threads', () => {
     for (let i = 0; i < steps; i++) alone.step();
     expect(alone.timeS).toBe(served.timeS);
     expect(Math.max(...served.drones.map((d) => d.z))).toBeGreaterThan(0.05);
-    expect(fingerprint(served)).toBe(fingerprint(alone));
+    expect(stateFingerprint(served)).toBe(stateFingerprint(alone));
   });
 
   it('refuses a thread count out of range, on the command line and in startServer', async () => {

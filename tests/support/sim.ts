@@ -4,6 +4,15 @@ import type { Drone } from '../../src/core/sim/drone.ts';
 import type { SceneFile } from '../../src/core/scene/schema.ts';
 import { buildScene, firstDroneOf, sceneFile } from './scenes.ts';
 
+/** Every number of every drone's state and battery, as text that differs when any bit does. */
+export function stateFingerprint(sim: Simulation): string {
+  return sim.internalDrones
+    .map((d) =>
+      [...d.state, d.battery.energyJ].map((v) => (Object.is(v, -0) ? '-0' : v.toString())).join(','),
+    )
+    .join('\n');
+}
+
 /** Degrees per radian and radians per degree, for readable expectations. */
 export const DEG = 180 / Math.PI;
 export const RAD = Math.PI / 180;

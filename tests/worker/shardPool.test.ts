@@ -146,6 +146,9 @@ describe('a started pool', () => {
     );
     for (const hostile of [null, undefined, 42, 'ready', [], {}, { type: 7 }, { type: 'attach' }])
       workers[0]?.say(hostile);
+    await new Promise((r) => setTimeout(r, 0));
+    // None of them counted as a worker's `ready`: no ping went out.
+    for (const w of workers) expect(w.received).toEqual([]);
     for (const w of workers) w.say({ type: 'ready' });
     const pool = await pending;
     expect(pool.size).toBe(2);

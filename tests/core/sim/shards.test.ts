@@ -7,19 +7,11 @@
 import { describe, expect, it } from 'vitest';
 import { FleetShard, fleetStorageBytes, Simulation, type Scene } from '../../../src/core/index.ts';
 import { buildScene, onGrid, withDrones } from '../../support/scenes.ts';
+import { stateFingerprint } from '../../support/sim.ts';
 
 /** turbulence.json with `count` drones on a 3 m grid at 2 m, every one addressed by `all:`. */
 function gridScene(count: number): Scene {
   return buildScene(withDrones('turbulence', count, onGrid(4, 3, 2)));
-}
-
-/** Every number of every drone's state and battery, as text that differs when any bit does. */
-function fingerprint(sim: Simulation): string {
-  return sim.internalDrones
-    .map((d) =>
-      [...d.state, d.battery.energyJ].map((v) => (Object.is(v, -0) ? '-0' : v.toString())).join(','),
-    )
-    .join('\n');
 }
 
 /** A `FleetShard` of `scene` on `sim`'s fleet storage. */
@@ -56,7 +48,7 @@ describe('a simulation stepped in shards', () => {
     }
     // They flew (and the wind pushed them): a still fleet would match trivially.
     expect(Math.hypot(whole.drones[0]?.x ?? 0, whole.drones[0]?.y ?? 0)).toBeGreaterThan(0.3);
-    expect(fingerprint(parts)).toBe(fingerprint(whole));
+    expect(stateFingerprint(parts)).toBe(stateFingerprint(whole));
   });
 
   it('gives the same bits when another thread integrates every drone of every step (none here)', () => {
@@ -73,7 +65,7 @@ describe('a simulation stepped in shards', () => {
       parts.stepEnd();
     }
     expect(whole.drones[0]?.batteryPercent ?? 100).toBeLessThan(100);
-    expect(fingerprint(parts)).toBe(fingerprint(whole));
+    expect(stateFingerprint(parts)).toBe(stateFingerprint(whole));
     const accelerations = (sim: Simulation): string =>
       sim.internalDrones.map((d) => [...d.accelerationWorld].join(',')).join(';');
     expect(accelerations(parts)).toBe(accelerations(whole));
