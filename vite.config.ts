@@ -13,7 +13,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
-import { crossOriginIsolation } from './vite.plugins.ts';
+import { CORE_IS_PURE, crossOriginIsolation } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
@@ -36,9 +36,6 @@ function scenes(): Plugin {
     },
   };
 }
-
-/** The core has no side effects at import (it is pure by design): its unused modules are dropped. */
-const CORE_IS_PURE = (id: string): false | undefined => (id.includes('/src/core/') ? false : undefined);
 
 export default defineConfig({
   root,

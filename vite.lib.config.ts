@@ -8,6 +8,7 @@
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig, type Plugin } from 'vite';
+import { CORE_IS_PURE } from './vite.plugins.ts';
 
 const root = dirname(fileURLToPath(import.meta.url));
 
@@ -43,7 +44,7 @@ export default defineConfig({
     // The core is pure (nothing done at import): the shard worker keeps only the model and integrator.
     // One file too: a Blob URL worker has no address beside it to load its lazy chunks from.
     rolldownOptions: {
-      treeshake: { moduleSideEffects: (id) => (id.includes('/src/core/') ? false : undefined) },
+      treeshake: { moduleSideEffects: CORE_IS_PURE },
       output: { codeSplitting: false },
     },
   },

@@ -1,8 +1,12 @@
 /**
- * The page build's server plugin (vite.config.ts): cross-origin isolation for `npm run dev` and
- * `npm start`. (Its own file so the headers are readable without vite's config around them.)
+ * What the browser builds share (vite.config.ts, vite.lib.config.ts): the core's tree-shaking rule,
+ * and the page's server plugin, cross-origin isolation for `npm run dev` and `npm start`.
  */
 import type { Connect, Plugin } from 'vite';
+
+/** The core has no side effects at import (it is pure by design): its unused modules are dropped. */
+export const CORE_IS_PURE = (id: string): false | undefined =>
+  id.includes('/src/core/') ? false : undefined;
 
 /** The headers that make a page cross-origin isolated, and let isolated pages of other origins embed these files. */
 export const CROSS_ORIGIN_ISOLATION: Readonly<Record<string, string>> = {

@@ -24,8 +24,6 @@ import type { ControllerSetpoint } from '../../src/core/control/controller.ts';
 import {
   initPid,
   PID_ERROR,
-  PID_MAX,
-  PID_MIN,
   PID_OUTPUT,
   PID_SIZE,
   pidStep,
@@ -96,12 +94,6 @@ export class PositionalPid {
     integralBand = Infinity,
   ) {
     initPid(this.s, 0, gains, minOutput, maxOutput, integralBand);
-  }
-
-  /** Moves the output limits (a loop whose output is added to a feed-forward that changes). */
-  setLimits(minOutput: number, maxOutput: number): void {
-    this.s[PID_MIN] = minOutput;
-    this.s[PID_MAX] = maxOutput;
   }
 
   /** One control step with error e = desired − actual; returns the new output. */

@@ -267,7 +267,8 @@ export class CascadeController implements Controller {
     w[ATTITUDE_ARGS + DR_YAW_TARGET] = sp.yawRad;
     w[ATTITUDE_ARGS + DR_HEADING] = heading;
     w[ATTITUDE_ARGS + DR_YAW_RATE] = feedForward ? 0 : sp.yawRateRadPerS;
-    // The desired rates land where the rate loop reads them, its offsets where the mixer reads them.
+    // The desired rates land where the rate loop reads them, its offsets where the mixer reads them
+    // (the layouts line up axis by axis: tests/core/control/layouts.test.ts).
     desiredRatesFrom(w, ATTITUDE_ARGS, w, RATE_ARGS + RL_ROLL);
     w[RATE_ARGS + RL_LIMIT] = s[RATE_LIMIT] ?? 0;
     w[RATE_ARGS + RL_ROLL_SCALE] = s[ROLL_SCALE] ?? 0;

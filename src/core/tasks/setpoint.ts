@@ -5,11 +5,10 @@
  */
 
 /**
- * What the running task asks of the drone's controller. World ENU, SI; yaw unwrapped (may pass ±π).
- * A velocity that is world ENU in one mode and heading-relative in the other has two fields.
+ * What the running task asks of the drone's controller: targets, limits and feed-forwards. World ENU,
+ * SI; yaw unwrapped (may pass ±π). A velocity that is world ENU in one mode and heading-relative in
+ * the other has two fields.
  */
-
-/** What the running task asks of the drone's controller: targets, limits and feed-forwards (SI, world ENU). */
 export interface CommandSetpoint {
   /** `position`: fly to the target. `sticks` (`rc`): fly at the stick velocities, turning at the yaw rate. */
   mode: 'position' | 'sticks';

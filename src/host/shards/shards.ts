@@ -49,7 +49,7 @@ const DEFAULT_SPIN_CHECKS = 2000;
 const DEFAULT_CHUNK_DRONES = 64;
 
 /** Longest wait for the workers to start, or for one step of theirs, ms, before it is an error (default). */
-export const WORKER_TIMEOUT_MS = 60_000;
+const WORKER_TIMEOUT_MS = 60_000;
 
 /** Options of `createShardedSimulation`. */
 export interface ShardOptions {

@@ -17,7 +17,7 @@ import { isMainThread, threadId } from 'node:worker_threads';
 const FILE = process.env['QUADSIM_SWEEP_TIMELINE'] || undefined;
 
 /** Whether this process records its timeline. */
-export const timelineOn = FILE !== undefined;
+const timelineOn = FILE !== undefined;
 
 /** One line of the timeline file. */
 export type TimelineLine =
@@ -83,7 +83,7 @@ export function mark(label: string, run?: number): void {
 
 /** Appends the marks recorded so far to the file (a worker does it after each batch). */
 export function flushTimeline(): void {
-  if (!timelineOn || FILE === undefined || pending.length === 0) return;
+  if (FILE === undefined || pending.length === 0) return;
   appendFileSync(FILE, `${pending.join('\n')}\n`);
   pending.length = 0;
 }
